@@ -1,0 +1,135 @@
+#include "commands.hpp"
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "case/case_spec.hpp"
+#include "case/load_case.hpp"
+#include "core/diagnostics.hpp"
+#include "engine/build_run.hpp"
+#include "engine/run_loop.hpp"
+#include "params/doc.hpp"
+#include "params/schema.hpp"
+#include "registry/catalog.hpp"
+
+namespace dpm::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+int reportCaseError(const CaseError& e) {
+  for (const auto& d : e.diagnostics().items()) fmt::print(stderr, "{}: error: {}\n", d.where.str(), d.message);
+  fmt::print(stderr, "{} error{} found; nothing was run.\n", e.diagnostics().size(),
+             e.diagnostics().size() == 1 ? "" : "s");
+  return kInvalidCase;
+}
+
+}  // namespace
+
+int runCommand(const RunArguments& args) {
+  try {
+    const LoadedCase loaded = loadCase(args.casePath);
+    RunPlan plan = buildRun(loaded);
+    const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
+    if (fs::exists(folder) && !fs::is_empty(folder)) {
+      if (!args.overwrite) {
+        fmt::print(stderr, "error: the output folder '{}' exists and is not empty; use --overwrite to replace it, "
+                           "or --output to choose another\n", folder.string());
+        return kUsage;
+      }
+      fs::remove_all(folder);
+    }
+    fs::create_directories(folder);
+    fmt::print("dpmapp: running '{}' ({})\n", plan.name, args.casePath);
+    for (const auto& note : plan.notes) fmt::print("  {}\n", note);
+    RunOptions options;
+    options.progress = args.forceProgress || ::isatty(STDERR_FILENO);
+    options.maxSteps = args.maxSteps;
+    const RunReport report = runToEnd(plan, folder, options);
+    fmt::print("done: {} steps, {} particles, t = {:.6g} s, wall time {:.3g} s ({:.3g} particle-steps/s)\n",
+               report.steps, report.particles, plan.simulation->time(), report.wallSeconds,
+               report.particleStepsPerSecond);
+    fmt::print("outputs in {}:\n", fs::absolute(folder).string());
+    for (const auto& f : report.files) fmt::print("  {}\n", f.string());
+    return kOk;
+  } catch (const CaseError& e) {
+    return reportCaseError(e);
+  } catch (const RunError& e) {
+    fmt::print(stderr, "error: the run failed: {}\n", e.what());
+    return kRunFailed;
+  } catch (const fs::filesystem_error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kRunFailed;
+  }
+}
+
+int checkCommand(const std::vector<std::string>& cases) {
+  int worst = kOk;
+  for (const auto& path : cases) {
+    try {
+      const LoadedCase loaded = loadCase(path);
+      const RunPlan plan = buildRun(loaded);
+      fmt::print("{}: ok ({})\n", path, plan.notes.empty() ? "" : plan.notes.front());
+    } catch (const CaseError& e) {
+      worst = reportCaseError(e);
+    }
+  }
+  return worst;
+}
+
+int schemaCommand() {
+  std::cout << caseSchema(caseSpec(), catalog()).dump(2) << "\n";
+  return kOk;
+}
+
+int listCommand() {
+  for (const auto& [name, kind] : catalog().kinds()) {
+    fmt::print("{} — {}\n", name, kind.doc);
+    for (const auto& type : kind.typeNames()) fmt::print("    {}\n", type);
+  }
+  return kOk;
+}
+
+int docCommand(const std::string& kind, const std::string& type, bool markdown) {
+  if (markdown) {
+    std::cout << caseReferenceMarkdown(caseSpec(), catalog());
+    return kOk;
+  }
+  if (kind.empty() || kind == "case") {
+    std::cout << specDoc(caseSpec(), false)
+              << "\nKinds of components: dpmapp list; one kind: dpmapp doc <kind> [<type>]\n";
+    return kOk;
+  }
+  const ComponentKind* k = catalog().findKind(kind);
+  if (!k) {
+    std::vector<std::string> kinds;
+    for (const auto& [name, info] : catalog().kinds()) kinds.push_back(name);
+    fmt::print(stderr, "unknown kind '{}'; kinds: {}\n", kind, fmt::join(kinds, ", "));
+    return kUsage;
+  }
+  if (type.empty()) {
+    std::cout << kindDoc(*k);
+    return kOk;
+  }
+  const Spec* spec = catalog().findType(kind, type);
+  if (!spec) {
+    fmt::print(stderr, "unknown {} type '{}'; types: {}\n", kind, type, fmt::join(k->typeNames(), ", "));
+    return kUsage;
+  }
+  std::cout << specDoc(*spec, true);
+  return kOk;
+}
+
+int convertCommand(const std::string& casePath) {
+  Diagnostics diagnostics;
+  const auto tree = readCaseFile(casePath, diagnostics);
+  if (!tree) return reportCaseError(CaseError(diagnostics));
+  std::cout << treeToJson(*tree).dump(2) << "\n";
+  return kOk;
+}
+
+}  // namespace dpm::app

@@ -1,0 +1,86 @@
+// dpmapp: runs a declarative DEM case file.  `dpmapp case.yaml` is short for `dpmapp run case.yaml`.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+
+namespace {
+
+bool looksLikeCaseFile(const std::string& arg) {
+  for (const char* ext : {".yaml", ".yml", ".xml"})
+    if (arg.size() > std::string(ext).size() && arg.ends_with(ext)) return true;
+  return false;
+}
+
+int dispatch(int argc, char** argv) {
+  using namespace dpm::app;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && looksLikeCaseFile(args[0])) args.insert(args.begin(), "run");
+
+  CLI::App cli{"dpmapp — discrete particle simulation of granular materials, driven by a case file"};
+  cli.require_subcommand(1);
+  RunArguments run;
+  auto* runCmd = cli.add_subcommand("run", "validate a case, run it and write its outputs");
+  runCmd->add_option("case", run.casePath, "case file (.yaml or .xml)")->required();
+  runCmd->add_option("-o,--output", run.outputFolder, "output folder (default: ./<name>_output)");
+  runCmd->add_flag("--overwrite", run.overwrite, "replace an existing output folder");
+  runCmd->add_option("--steps", run.maxSteps, "stop after this many steps");
+  runCmd->add_flag("--progress", run.forceProgress, "show progress even when stderr is not a terminal");
+
+  std::vector<std::string> checkCases;
+  auto* checkCmd = cli.add_subcommand("check", "validate case files without running them");
+  checkCmd->add_option("cases", checkCases, "case files")->required();
+
+  auto* schemaCmd = cli.add_subcommand("schema", "print the JSON Schema of case files");
+  auto* listCmd = cli.add_subcommand("list", "list the kinds of components and their types");
+
+  std::string kind, type;
+  bool markdown = false;
+  auto* docCmd = cli.add_subcommand("doc", "document the case language, a kind, or one type");
+  docCmd->add_option("kind", kind, "kind of component (see 'dpmapp list')");
+  docCmd->add_option("type", type, "type within the kind");
+  docCmd->add_flag("--markdown", markdown, "the whole reference as Markdown");
+
+  std::string convertCase;
+  auto* convertCmd = cli.add_subcommand("convert", "print a case file's tree as JSON (for schema validators)");
+  convertCmd->add_option("case", convertCase, "case file")->required();
+
+  std::reverse(args.begin(), args.end());  // CLI11 takes a reversed vector
+  try {
+    cli.parse(args);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? kOk : kUsage;
+  }
+  if (*runCmd) return runCommand(run);
+  if (*checkCmd) return checkCommand(checkCases);
+  if (*schemaCmd) return schemaCommand();
+  if (*listCmd) return listCommand();
+  if (*docCmd) return docCommand(kind, type, markdown);
+  if (*convertCmd) return convertCommand(convertCase);
+  return kUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  int code;
+  if (ranks > 1) {
+    // The engine keeps owned and ghost particles apart already; the exchange between ranks is not built yet.
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank == 0) fmt::print(stderr, "error: dpmapp runs on one MPI rank for now; use 'mpirun -np 1'\n");
+    code = dpm::app::kUsage;
+  } else {
+    code = dispatch(argc, argv);
+  }
+  MPI_Finalize();
+  return code;
+}

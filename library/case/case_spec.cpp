@@ -1,0 +1,67 @@
+#include "case/case_spec.hpp"
+
+namespace dpm {
+namespace {
+
+Spec simulationSpec() {
+  Spec s("simulation", "time, domain and global settings of the run");
+  s.string("name", "name of the run (default: the case file's name without extension)").optional();
+  s.real("end_time", Dimension::Time(), "simulated time at which the run ends").in(Range::positive());
+  s.real("time_step", Dimension::Time(),
+         "integration time step (default: 1/50 of the shortest contact duration in the case)")
+      .optional()
+      .in(Range::positive());
+  s.boolean("allow_unsafe_time_step",
+            "run even if 'time_step' exceeds 1/10 of the shortest contact duration (results may be wrong)")
+      .byDefault("false");
+  Spec box("box", "an axis-aligned box");
+  box.vector("min", Dimension::Length(), "lower corner");
+  box.vector("max", Dimension::Length(), "upper corner");
+  s.section("domain", std::move(box), "the simulation domain; periodic boundaries act on its faces");
+  s.vector("gravity", Dimension::Acceleration(), "gravitational acceleration").byDefault("0 0 0");
+  s.integer("seed", "seed of the random number generator (same seed, same run)").byDefault("1").in(Range::atLeast(0));
+  return s;
+}
+
+Spec speciesSpec() {
+  Spec s("species", "a material, named so that particles, walls and contact laws can refer to it");
+  s.defines("name", "species", "unique name of the species");
+  s.real("density", Dimension::Density(), "particle density").in(Range::positive());
+  return s;
+}
+
+Spec contactLawSpec() {
+  Spec s("contact_law", "the contact law between two species, composed of slots");
+  s.references("species", "species",
+               "the two species this law acts between; leave out to make it the default for every pair not listed")
+      .optional()
+      .count(2);
+  s.component("normal", "normal_force", "normal force slot");
+  s.component("tangential", "tangential_force", "tangential force slot (leave out for frictionless contacts)")
+      .optional();
+  return s;
+}
+
+Spec buildCaseSpec() {
+  Spec s("case", "a dpmapp case: what to simulate and what to write");
+  s.section("simulation", simulationSpec(), "time, domain and global settings");
+  s.sectionList("species", speciesSpec(), "the materials");
+  s.sectionList("contact_laws", contactLawSpec(),
+                "contact laws per species pair; unlisted pairs use the law without 'species', or else the "
+                "harmonic mean of the two species' own laws");
+  s.componentList("particles", "insertion", "how particles are created before the first step");
+  s.componentList("walls", "wall", "walls");
+  s.componentList("boundaries", "boundary", "boundary conditions");
+  s.componentList("outputs", "output", "results written during the run");
+  s.componentList("stages", "stage", "analysis stages run after the simulation, in order");
+  return s;
+}
+
+}  // namespace
+
+const Spec& caseSpec() {
+  static const Spec spec = buildCaseSpec();
+  return spec;
+}
+
+}  // namespace dpm

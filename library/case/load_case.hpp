@@ -1,0 +1,19 @@
+#pragma once
+// Reading and validating a case file: the first two steps of every command.
+#include <string>
+
+#include "params/node.hpp"
+#include "params/params.hpp"
+
+namespace dpm {
+
+struct LoadedCase {
+  std::string path;
+  Node tree;
+  Params params;
+};
+
+// Throws CaseError with every problem found (syntax, unknown keys, types, ranges, units, references...).
+LoadedCase loadCase(const std::string& path);
+
+}  // namespace dpm

@@ -1,0 +1,38 @@
+#pragma once
+// Contact history (the tangential spring) keyed by the stable ids of the two surfaces, so it follows
+// the contact through re-sorting, periodic wrapping and, later, rank migration. Entries not touched in
+// a step are dropped at the end of it: the contact has ended.
+#include <cstdint>
+#include <unordered_map>
+
+#include "core/vec.hpp"
+
+namespace dpm {
+
+class ContactHistory {
+ public:
+  // Pairs are stored under (smaller id, larger id), with the spring as seen from the smaller id.
+  static std::uint64_t pairKey(std::uint64_t a, std::uint64_t b) { return a < b ? (a << 32) | b : (b << 32) | a; }
+  static std::uint64_t wallKey(std::uint64_t particle, std::size_t wall) {
+    return (std::uint64_t{1} << 63) | (std::uint64_t(wall) << 40) | particle;
+  }
+
+  Vec3& spring(std::uint64_t key, long step) {
+    auto& e = entries_[key];
+    e.lastStep = step;
+    return e.spring;
+  }
+  void dropEnded(long step) {
+    std::erase_if(entries_, [step](const auto& kv) { return kv.second.lastStep != step; });
+  }
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    Vec3 spring = Vec3::Zero();
+    long lastStep = -1;
+  };
+  std::unordered_map<std::uint64_t, Entry> entries_;
+};
+
+}  // namespace dpm

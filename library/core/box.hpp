@@ -1,0 +1,14 @@
+#pragma once
+#include "core/vec.hpp"
+
+namespace dpm {
+
+// An axis-aligned box.
+struct Box {
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+  Vec3 size() const { return max - min; }
+  Vec3 centre() const { return 0.5 * (min + max); }
+  bool contains(const Vec3& x) const { return (x.array() >= min.array()).all() && (x.array() <= max.array()).all(); }
+};
+
+}  // namespace dpm

@@ -1,0 +1,19 @@
+#pragma once
+// Small text helpers used by messages: did-you-mean suggestions and lists.
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+// Edit distance (insertions, deletions, substitutions, adjacent transpositions).
+int editDistance(const std::string& a, const std::string& b);
+
+// The closest candidate to `word`, or "" when none is close enough to be a plausible typo.
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+
+// "a, b, c" with each item in single quotes.
+std::string quotedList(const std::vector<std::string>& items);
+
+std::string trim(const std::string& s);
+
+}  // namespace dpm

@@ -1,0 +1,144 @@
+#include "engine/build_run.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "contact/contact_table.hpp"
+#include "core/diagnostics.hpp"
+#include "engine/build_context.hpp"
+#include "engine/time_step.hpp"
+#include "insertion/inserter.hpp"
+#include "registry/factory.hpp"
+
+namespace dpm {
+namespace {
+
+// Builds every component of a list, collecting the errors of all of them.
+template <class Product>
+std::vector<std::unique_ptr<Product>> buildAll(const ParamsList& list, BuildContext& context, Diagnostics& errors) {
+  std::vector<std::unique_ptr<Product>> built;
+  for (const auto& item : list) {
+    try {
+      built.push_back(Factory<Product>::make(item, context));
+    } catch (const CaseError& e) {
+      for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
+    }
+  }
+  return built;
+}
+
+void throwIfAny(const Diagnostics& errors) {
+  if (!errors.empty()) throw CaseError(errors);
+}
+
+std::string format(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+RunPlan buildRun(const LoadedCase& loaded) {
+  const Params& root = loaded.params;
+  const Params& sim = root.section("simulation");
+  Diagnostics errors;
+  RunPlan plan;
+  plan.name = sim.has("name") ? sim.string("name") : std::filesystem::path(loaded.path).stem().string();
+
+  SimulationSettings settings;
+  settings.endTime = sim.real("end_time");
+  settings.gravity = sim.vector("gravity");
+  const Params& domain = sim.section("domain");
+  settings.domain = {domain.vector("min"), domain.vector("max")};
+  if ((settings.domain.max.array() <= settings.domain.min.array()).any())
+    errors.error(domain.whereOf("max"), "'max' of the domain must be above 'min' in every axis");
+  throwIfAny(errors);
+
+  SpeciesTable species;
+  for (const auto& s : root.list("species")) species.add({s.string("name"), s.real("density"), s.where});
+
+  std::mt19937_64 rng(static_cast<std::uint64_t>(sim.integer("seed")));
+  BuildContext context(species, settings.domain, settings.endTime, rng);
+
+  for (const auto& b : buildAll<Boundary>(root.list("boundaries"), context, errors)) b->configure(context.topology);
+  settings.topology = context.topology;
+  auto walls = buildAll<Wall>(root.list("walls"), context, errors);
+  auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
+  plan.outputs = buildAll<Output>(root.list("outputs"), context, errors);
+  plan.stages = buildAll<Stage>(root.list("stages"), context, errors);
+  throwIfAny(errors);
+
+  ParticleStore particles;
+  for (auto& inserter : inserters) {
+    try {
+      inserter->insert(particles, context);
+    } catch (const CaseError& e) {
+      for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
+    }
+  }
+  throwIfAny(errors);
+
+  // Which species pairs can touch: particle-particle and particle-wall.
+  std::set<int> particleSpecies;
+  for (std::size_t i = 0; i < particles.owned(); ++i) particleSpecies.insert(particles.species[i]);
+  std::vector<std::pair<int, int>> needed;
+  for (int a : particleSpecies) {
+    for (int b : particleSpecies)
+      if (a <= b) needed.emplace_back(a, b);
+    for (const auto& w : walls) needed.emplace_back(w->species(), a);
+  }
+  ContactTable laws = ContactTable::build(root.list("contact_laws"), species, needed, context);
+
+  // The time step: derived from the fastest contact, or the user's, checked against it.
+  const SafeStep safe = safeTimeStep(particles, laws, walls, species);
+  if (sim.has("time_step")) {
+    settings.timeStep = sim.real("time_step");
+    if (safe.contactDuration > 0 && settings.timeStep > safe.contactDuration / kLargestStepFraction &&
+        !sim.boolean("allow_unsafe_time_step")) {
+      errors.error(sim.whereOf("time_step"),
+                   "time step " + format(settings.timeStep) + " s is too large for the stiffest contact (" +
+                       safe.pair + ", contact duration t_c = " + format(safe.contactDuration) +
+                       " s); use at most t_c/" + format(kLargestStepFraction) + " = " +
+                       format(safe.contactDuration / kLargestStepFraction) + " s, leave 'time_step' out for t_c/" +
+                       format(kDefaultStepFraction) + ", or set 'allow_unsafe_time_step: true'");
+    }
+    plan.notes.push_back("time step " + format(settings.timeStep) + " s (given)" +
+                         (safe.contactDuration > 0 ? ", t_c/" + format(safe.contactDuration / settings.timeStep) : ""));
+  } else if (safe.contactDuration > 0) {
+    settings.timeStep = safe.contactDuration / kDefaultStepFraction;
+    plan.notes.push_back("time step " + format(settings.timeStep) + " s = t_c/" + format(kDefaultStepFraction) +
+                         " (t_c = " + format(safe.contactDuration) + " s, " + safe.pair + ")");
+  } else {
+    errors.error(sim.where, "cannot derive a time step: no particles can touch anything; give 'time_step'");
+  }
+  throwIfAny(errors);
+
+  // A periodic axis must be long enough that a particle never meets two images of the same neighbour.
+  double largest = 0;
+  for (std::size_t i = 0; i < particles.owned(); ++i) largest = std::max(largest, particles.radius[i]);
+  for (int a = 0; a < 3; ++a)
+    if (settings.topology.periodic[static_cast<std::size_t>(a)] && settings.domain.size()[a] < 4 * largest)
+      errors.error(domain.where, std::string("the domain is too short in the periodic axis ") + char('x' + a) +
+                                     ": " + format(settings.domain.size()[a]) +
+                                     " m is less than four radii of the largest particle");
+  throwIfAny(errors);
+
+  const std::size_t count = particles.owned();
+  plan.simulation = std::make_unique<Simulation>(settings, std::move(species), std::move(laws), std::move(walls),
+                                                 std::move(particles));
+  if (const auto overlap = plan.simulation->largestOverlap(); overlap.relative > kInitialOverlapTolerance) {
+    errors.error(root.whereOf("particles"), "particles overlap at the start: " + overlap.description +
+                                                "; move them apart, or shrink them, before the run");
+  }
+  throwIfAny(errors);
+  plan.notes.push_back(std::to_string(count) + " particles, " + std::to_string(plan.simulation->walls().size()) +
+                       " walls");
+  return plan;
+}
+
+}  // namespace dpm

@@ -1,0 +1,26 @@
+#pragma once
+// From a validated case to something that runs: the simulation, its outputs and its stages.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "case/load_case.hpp"
+#include "engine/simulation.hpp"
+#include "io/output.hpp"
+#include "stages/stage.hpp"
+
+namespace dpm {
+
+struct RunPlan {
+  std::string name;
+  std::unique_ptr<Simulation> simulation;
+  std::vector<std::unique_ptr<Output>> outputs;
+  std::vector<std::unique_ptr<Stage>> stages;
+  std::vector<std::string> notes;  // what was chosen, for the log ("time step 1e-6 s = t_c/51")
+};
+
+// Throws CaseError (with file:line:col) for problems only visible once things are built: overlapping
+// particles, a time step too large for the stiffness, a missing contact law, a domain too small.
+RunPlan buildRun(const LoadedCase& loaded);
+
+}  // namespace dpm

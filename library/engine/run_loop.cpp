@@ -1,0 +1,47 @@
+#include "engine/run_loop.hpp"
+
+#include <chrono>
+
+#include "engine/progress.hpp"
+
+namespace dpm {
+
+namespace {
+// A finite-state check costs one pass over the particles; every 100 steps it is under 1% of a step's cost,
+// and a blow-up is caught long before the output fills with garbage.
+constexpr long kFiniteCheckInterval = 100;
+}  // namespace
+
+RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const RunOptions& options) {
+  Simulation& sim = *plan.simulation;
+  for (auto& out : plan.outputs) out->open(folder);
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress(options.progress, sim.settings().endTime);
+  const double dt = sim.settings().timeStep;
+  auto writeDue = [&] {
+    for (auto& out : plan.outputs)
+      if (out->due(sim)) out->write(sim);
+  };
+  writeDue();
+  while (sim.time() < sim.settings().endTime - 0.5 * dt && (options.maxSteps < 0 || sim.steps() < options.maxSteps)) {
+    sim.step();
+    if (sim.steps() % kFiniteCheckInterval == 0) sim.checkFinite();
+    writeDue();
+    progress.update(sim.time(), sim.steps(), sim.particles().owned());
+  }
+  sim.checkFinite();
+  progress.finish();
+  RunReport report;
+  for (auto& out : plan.outputs)
+    for (auto& f : out->close(sim)) report.files.push_back(f);
+  report.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.steps = sim.steps();
+  report.particles = sim.particles().owned();
+  report.particleStepsPerSecond =
+      report.wallSeconds > 0 ? static_cast<double>(report.steps) * static_cast<double>(report.particles) / report.wallSeconds : 0;
+  for (auto& stage : plan.stages)
+    for (auto& f : stage->run(sim, folder)) report.files.push_back(f);
+  return report;
+}
+
+}  // namespace dpm

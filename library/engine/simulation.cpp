@@ -1,0 +1,212 @@
+#include "engine/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "contact/linear_contact.hpp"
+#include "core/diagnostics.hpp"
+
+namespace dpm {
+
+Simulation::Simulation(SimulationSettings settings, SpeciesTable species, ContactTable laws,
+                       std::vector<std::unique_ptr<Wall>> walls, ParticleStore particles)
+    : settings_(std::move(settings)), species_(std::move(species)), laws_(std::move(laws)),
+      walls_(std::move(walls)), particles_(std::move(particles)) {
+  for (std::size_t i = 0; i < particles_.owned(); ++i) range_ = std::max(range_, 2 * particles_.radius[i]);
+  wrapPeriodic();
+  makeGhosts();
+  computeForces();  // forces at t = 0, needed by the first half kick
+}
+
+void Simulation::step() {
+  const double dt = settings_.timeStep;
+  kick(0.5 * dt);
+  for (std::size_t i = 0; i < particles_.owned(); ++i) particles_.position[i] += dt * particles_.velocity[i];
+  for (auto& w : walls_) w->advance(time_, dt);
+  time_ += dt;
+  ++step_;
+  wrapPeriodic();
+  makeGhosts();
+  computeForces();
+  kick(0.5 * dt);
+}
+
+void Simulation::kick(double dt) {
+  auto& p = particles_;
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    p.velocity[i] += (dt * p.invMass[i]) * p.force[i];
+    p.angularVelocity[i] += (dt * p.invInertia[i]) * p.torque[i];
+  }
+}
+
+void Simulation::wrapPeriodic() {
+  const Vec3 lo = settings_.domain.min, size = settings_.domain.size();
+  for (int a = 0; a < 3; ++a) {
+    if (!settings_.topology.periodic[static_cast<std::size_t>(a)]) continue;
+    for (std::size_t i = 0; i < particles_.owned(); ++i) {
+      double& x = particles_.position[i][a];
+      if (x < lo[a] || x >= lo[a] + size[a]) x -= size[a] * std::floor((x - lo[a]) / size[a]);
+    }
+  }
+}
+
+void Simulation::makeGhosts() {
+  particles_.clearGhosts();
+  const Vec3 lo = settings_.domain.min, hi = settings_.domain.max, size = settings_.domain.size();
+  // Axis by axis, imaging earlier images too, so that edges and corners get their images.
+  for (int a = 0; a < 3; ++a) {
+    if (!settings_.topology.periodic[static_cast<std::size_t>(a)]) continue;
+    const std::size_t n = particles_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3 shift = Vec3::Zero();
+      if (particles_.position[i][a] < lo[a] + range_) {
+        shift[a] = size[a];
+        particles_.addImage(i, shift);
+      }
+      if (particles_.position[i][a] >= hi[a] - range_) {
+        shift[a] = -size[a];
+        particles_.addImage(i, shift);
+      }
+    }
+  }
+}
+
+void Simulation::computeForces() {
+  auto& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.force[i] = settings_.gravity / p.invMass[i];
+    p.torque[i].setZero();
+  }
+  for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
+  cells_.build(p.position, range_);
+  cells_.forEachPair([&](int a, int b) {
+    std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+    if (p.isGhost(i) && p.isGhost(j)) return;
+    if (p.isGhost(i)) std::swap(i, j);  // i is owned from here on
+    std::size_t reactionTo = j;
+    if (p.isGhost(j)) {
+      const int origin = p.origin[j];
+      if (origin >= 0) {
+        // A periodic image of a particle on this rank: the same contact is also found between the
+        // image of i and the original of j; handle it once, from the smaller id.
+        if (static_cast<std::size_t>(origin) == i || p.id[i] > p.id[j]) return;
+        reactionTo = static_cast<std::size_t>(origin);
+      } else {
+        reactionTo = SIZE_MAX;  // owned by another rank, which computes its own half
+      }
+    }
+    pairForce(i, j, reactionTo);
+  });
+  wallForces();
+  history_.dropEnded(step_);
+}
+
+void Simulation::pairForce(std::size_t i, std::size_t j, std::size_t reactionTo) {
+  auto& p = particles_;
+  const Vec3 d = p.position[j] - p.position[i];
+  const double sum = p.radius[i] + p.radius[j];
+  const double distanceSquared = d.squaredNorm();
+  if (distanceSquared >= sum * sum) return;
+  const double distance = std::sqrt(distanceSquared);
+  if (distance == 0) {
+    std::ostringstream m;
+    m << "particles " << p.id[i] << " and " << p.id[j] << " are at the same position at t = " << time_;
+    throw RunError(m.str());
+  }
+  const Vec3 n = d / distance;
+  const double overlap = sum - distance;
+  const double ai = p.radius[i] - 0.5 * overlap, aj = p.radius[j] - 0.5 * overlap;
+  const Vec3 relativeVelocity =
+      p.velocity[i] - p.velocity[j] + (ai * p.angularVelocity[i] + aj * p.angularVelocity[j]).cross(n);
+  // The history is stored as seen from the smaller id.
+  const bool flip = p.id[i] > p.id[j];
+  Vec3& stored = history_.spring(ContactHistory::pairKey(p.id[i], p.id[j]), step_);
+  Vec3 spring = flip ? Vec3(-stored) : stored;
+  const ContactResult r = linearContact(laws_(p.species[i], p.species[j]), n, overlap, relativeVelocity, spring,
+                                        settings_.timeStep);
+  stored = flip ? Vec3(-spring) : spring;
+  const Vec3 nxFt = n.cross(r.tangentialForce);
+  p.force[i] += r.force;
+  p.torque[i] += ai * nxFt;
+  if (reactionTo != SIZE_MAX) {
+    p.force[reactionTo] -= r.force;
+    p.torque[reactionTo] += aj * nxFt;
+  }
+}
+
+void Simulation::wallForces() {
+  auto& p = particles_;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    Wall& wall = *walls_[w];
+    for (std::size_t i = 0; i < p.owned(); ++i) {
+      double d;
+      Vec3 wallNormal;
+      if (!wall.distance(p.position[i], p.radius[i], d, wallNormal)) continue;
+      const Vec3 n = -wallNormal;  // from the particle towards the wall
+      const double overlap = p.radius[i] - d;
+      const double ai = p.radius[i] - 0.5 * overlap;
+      const Vec3 contactPoint = p.position[i] + ai * n;
+      const Vec3 relativeVelocity = p.velocity[i] - wall.velocityAt(contactPoint) + ai * p.angularVelocity[i].cross(n);
+      Vec3& spring = history_.spring(ContactHistory::wallKey(p.id[i], w), step_);
+      const ContactResult r =
+          linearContact(laws_(p.species[i], wall.species()), n, overlap, relativeVelocity, spring, settings_.timeStep);
+      p.force[i] += r.force;
+      p.torque[i] += ai * n.cross(r.tangentialForce);
+      wall.force -= r.force;
+      wall.torque -= contactPoint.cross(r.force);
+    }
+  }
+}
+
+double Simulation::kineticEnergy() const {
+  const auto& p = particles_;
+  double e = 0;
+  for (std::size_t i = 0; i < p.owned(); ++i)
+    e += 0.5 * (p.velocity[i].squaredNorm() / p.invMass[i] + p.angularVelocity[i].squaredNorm() / p.invInertia[i]);
+  return e;
+}
+
+void Simulation::checkFinite() const {
+  const auto& p = particles_;
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    if (p.position[i].allFinite() && p.velocity[i].allFinite() && p.angularVelocity[i].allFinite()) continue;
+    std::ostringstream m;
+    m << "particle " << p.id[i] << " has a non-finite state at t = " << time_ << " (step " << step_
+      << "): position (" << p.position[i].transpose() << "), velocity (" << p.velocity[i].transpose()
+      << "); the time step may be too large for the contact stiffness";
+    throw RunError(m.str());
+  }
+}
+
+}  // namespace dpm
+
+namespace dpm {
+
+Simulation::Overlap Simulation::largestOverlap() const {
+  const auto& p = particles_;
+  Overlap worst;
+  auto consider = [&](double overlap, double radius, const std::string& what) {
+    if (overlap / radius <= worst.relative) return;
+    std::ostringstream m;
+    m << what << " overlap by " << overlap << " m (" << 100 * overlap / radius << "% of the smaller radius)";
+    worst = {overlap / radius, m.str()};
+  };
+  cells_.forEachPair([&](int a, int b) {
+    const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+    if (p.isGhost(i) && p.isGhost(j)) return;
+    const double overlap = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+    if (overlap > 0)
+      consider(overlap, std::min(p.radius[i], p.radius[j]),
+               "particles " + std::to_string(p.id[i]) + " and " + std::to_string(p.id[j]));
+  });
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    for (std::size_t i = 0; i < p.owned(); ++i) {
+      double d;
+      Vec3 n;
+      if (walls_[w]->distance(p.position[i], p.radius[i], d, n))
+        consider(p.radius[i] - d, p.radius[i], "particle " + std::to_string(p.id[i]) + " and wall " + std::to_string(w + 1));
+    }
+  return worst;
+}
+
+}  // namespace dpm

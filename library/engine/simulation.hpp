@@ -1,0 +1,75 @@
+#pragma once
+// The engine: the state of a run and the time step, in the order MercuryDPM uses:
+// half kick -> drift -> walls move -> boundaries -> ghosts -> neighbour search -> forces -> half kick.
+// Written for domain decomposition: only owned particles are integrated, ghosts are rebuilt each step,
+// and every interaction with a ghost is resolved by the stable ids, never by storage order.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "boundaries/boundary.hpp"
+#include "contact/contact_history.hpp"
+#include "contact/contact_table.hpp"
+#include "core/box.hpp"
+#include "neighbour/linked_cells.hpp"
+#include "particles/particle_store.hpp"
+#include "particles/species.hpp"
+#include "walls/wall.hpp"
+
+namespace dpm {
+
+struct SimulationSettings {
+  double endTime = 0;
+  double timeStep = 0;
+  Vec3 gravity = Vec3::Zero();
+  Box domain;
+  Topology topology;
+};
+
+class Simulation {
+ public:
+  Simulation(SimulationSettings settings, SpeciesTable species, ContactTable laws,
+             std::vector<std::unique_ptr<Wall>> walls, ParticleStore particles);
+
+  void step();  // advances by one time step
+
+  double time() const { return time_; }
+  long steps() const { return step_; }
+  const SimulationSettings& settings() const { return settings_; }
+  const ParticleStore& particles() const { return particles_; }
+  const SpeciesTable& species() const { return species_; }
+  const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
+  std::size_t contactCount() const { return history_.size(); }
+
+  double kineticEnergy() const;  // translational + rotational, owned particles
+
+  struct Overlap {
+    double relative = 0;      // overlap / smaller radius
+    std::string description;  // which particles (or wall), how much
+  };
+  // The largest overlap between particles, or between a particle and a wall, at this moment.
+  Overlap largestOverlap() const;  // translational + rotational, owned particles
+  // Throws RunError naming the first particle whose state is not finite.
+  void checkFinite() const;
+
+ private:
+  void wrapPeriodic();
+  void makeGhosts();
+  void computeForces();
+  void kick(double dt);
+  void pairForce(std::size_t i, std::size_t j, std::size_t reactionTo);
+  void wallForces();
+
+  SimulationSettings settings_;
+  SpeciesTable species_;
+  ContactTable laws_;
+  std::vector<std::unique_ptr<Wall>> walls_;
+  ParticleStore particles_;
+  ContactHistory history_;
+  LinkedCells cells_;
+  double range_ = 0;  // largest centre distance at which two particles touch
+  double time_ = 0;
+  long step_ = 0;
+};
+
+}  // namespace dpm

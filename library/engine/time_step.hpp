@@ -1,0 +1,30 @@
+#pragma once
+// The safe time step of a case: a fraction of the shortest contact duration among the pairs that can
+// touch, for the lightest particles of each species.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contact/contact_table.hpp"
+#include "particles/particle_store.hpp"
+#include "particles/species.hpp"
+#include "walls/wall.hpp"
+
+namespace dpm {
+
+// Default step: t_c / 50 (about 1% error in restitution for the linear spring-dashpot).
+inline constexpr double kDefaultStepFraction = 50;
+// Larger than t_c / 10 is refused unless the case allows it explicitly.
+inline constexpr double kLargestStepFraction = 10;
+// Initial overlaps larger than this fraction of the smaller radius are refused.
+inline constexpr double kInitialOverlapTolerance = 1e-3;
+
+struct SafeStep {
+  double contactDuration = 0;  // the shortest; 0 if no pair can touch
+  std::string pair;            // which pair, for messages
+};
+
+SafeStep safeTimeStep(const ParticleStore& particles, const ContactTable& laws,
+                      const std::vector<std::unique_ptr<Wall>>& walls, const SpeciesTable& species);
+
+}  // namespace dpm

@@ -1,0 +1,48 @@
+#include "expr/time_function.hpp"
+
+#include <muParser.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace dpm {
+
+struct TimeFunction::Compiled {
+  mu::Parser parser;
+  double t = 0;  // the parser reads this variable by address, so it lives next to it on the heap
+};
+
+std::optional<TimeFunction> TimeFunction::parse(const std::string& expression, std::string* error) {
+  auto compiled = std::make_shared<Compiled>();
+  try {
+    compiled->parser.DefineVar("t", &compiled->t);
+    compiled->parser.DefineConst("pi", std::numbers::pi);
+    compiled->parser.DefineConst("e", std::numbers::e);
+    compiled->parser.SetExpr(expression);
+    compiled->t = 0;
+    const double atZero = compiled->parser.Eval();
+    if (!std::isfinite(atZero)) {
+      if (error) *error = "expression '" + expression + "' is not finite at t = 0";
+      return std::nullopt;
+    }
+  } catch (const mu::Parser::exception_type& e) {
+    if (error) {
+      *error = "malformed expression '" + expression + "': " + e.GetMsg();
+      if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN)
+        *error += " (expressions may use the time 't', the constants 'pi' and 'e', and muParser functions)";
+    }
+    return std::nullopt;
+  }
+  TimeFunction f;
+  f.text_ = expression;
+  f.compiled_ = std::move(compiled);
+  return f;
+}
+
+double TimeFunction::operator()(double t) const {
+  if (!compiled_) return constant_;
+  compiled_->t = t;
+  return compiled_->parser.Eval();
+}
+
+}  // namespace dpm

@@ -1,0 +1,372 @@
+#include "params/validate.hpp"
+
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+#include "core/text.hpp"
+#include "core/units.hpp"
+
+namespace dpm {
+namespace {
+
+std::string withFriendlyUnit(const Dimension& d) { return d == Dimension::none() ? "no unit" : d.siUnit(); }
+
+struct Reference {
+  std::string nameSpace, name;
+  SourceLocation where;
+  std::string key;
+};
+
+class Validator {
+ public:
+  Validator(const Catalog& catalog, Diagnostics& diagnostics) : catalog_(catalog), diag_(diagnostics) {}
+
+  Params map(const Node& node, const Spec& spec, const std::string& context, bool isComponent) {
+    Params out;
+    out.where = node.where;
+    if (!node.isMap() && !node.isNull()) {
+      diag_.error(node.where, context + " must be a map of keys, got " + node.kindName());
+      return out;
+    }
+    std::map<std::string, const MapEntry*> seen;
+    for (const auto& entry : node.entries) {
+      if (const auto it = seen.find(entry.key); it != seen.end()) {
+        diag_.error(entry.keyWhere, "duplicate key '" + entry.key + "' in " + context + " (first given at line " +
+                                        std::to_string(it->second->keyWhere.line) + ")");
+        continue;
+      }
+      seen[entry.key] = &entry;
+      if (isComponent && entry.key == "type") continue;
+      const ParamSpec* p = spec.find(entry.key);
+      if (!p) {
+        unknownKey(entry, spec, context, isComponent);
+        continue;
+      }
+      value(entry.value, *p, context, out);
+    }
+    for (const auto& p : spec.params()) {
+      if (seen.count(p.name)) continue;
+      if (p.defaultText) {
+        value(Node::makeScalar(*p.defaultText, node.where), p, context, out);
+      } else if (p.type == ParamType::SectionList || p.type == ParamType::ComponentList) {
+        out.set(p.name, ParamsList{}, node.where);
+      } else if (p.required) {
+        diag_.error(node.where, "missing required key '" + p.name + "' in " + context + " (" + p.doc + ")");
+      }
+    }
+    return out;
+  }
+
+  Params component(const Node& node, const ParamSpec& p, const std::string& context) {
+    const ComponentKind* kind = catalog_.findKind(p.kind);
+    Params failed;
+    failed.where = node.where;
+    if (node.isScalar() && !p.shorthandType.empty()) {
+      // Shorthand, e.g. `radius: 1 mm` for {type: constant, value: 1 mm}.
+      Node expanded;
+      expanded.kind = Node::Kind::Map;
+      expanded.where = node.where;
+      expanded.entries.push_back({"type", node.where, Node::makeScalar(p.shorthandType, node.where)});
+      expanded.entries.push_back({p.shorthandKey, node.where, node});
+      ParamSpec withoutShorthand = p;
+      withoutShorthand.shorthandType.clear();
+      return component(expanded, withoutShorthand, context);
+    }
+    if (!node.isMap()) {
+      diag_.error(node.where, "'" + p.name + "' in " + context + " must be a map with a 'type' key, got " +
+                                  node.kindName());
+      return failed;
+    }
+    const Node* typeNode = node.find("type");
+    const auto typeNames = kind ? kind->typeNames() : std::vector<std::string>{};
+    if (!typeNode) {
+      diag_.error(node.where, "missing key 'type' for a " + p.kind + " in " + context + "; valid " + p.kind +
+                                  " types: " + quotedList(typeNames));
+      return failed;
+    }
+    if (!typeNode->isScalar()) {
+      diag_.error(typeNode->where, "'type' must be a name, got " + typeNode->kindName());
+      return failed;
+    }
+    const Spec* spec = catalog_.findType(p.kind, typeNode->scalar);
+    if (!spec) {
+      const std::string guess = closestMatch(typeNode->scalar, typeNames);
+      diag_.error(typeNode->where, "unknown " + p.kind + " type '" + typeNode->scalar + "'" +
+                                       (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (valid " +
+                                       p.kind + " types: " + quotedList(typeNames) + ")");
+      return failed;
+    }
+    Params out = map(node, *spec, p.kind + " '" + spec->name() + "'", true);
+    out.type = spec->name();
+    return out;
+  }
+
+  void checkReferences() {
+    for (const auto& r : references_) {
+      const auto& defined = names_[r.nameSpace];
+      if (defined.count(r.name)) continue;
+      std::vector<std::string> known;
+      for (const auto& [n, w] : defined) known.push_back(n);
+      const std::string guess = closestMatch(r.name, known);
+      diag_.error(r.where, "'" + r.key + "' refers to undefined " + r.nameSpace + " '" + r.name + "'" +
+                               (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (defined " +
+                               r.nameSpace + ": " + quotedList(known) + ")");
+    }
+  }
+
+ private:
+  void unknownKey(const MapEntry& entry, const Spec& spec, const std::string& context, bool isComponent) {
+    auto keys = spec.keys();
+    if (isComponent) keys.push_back("type");
+    const std::string guess = closestMatch(entry.key, keys);
+    diag_.error(entry.keyWhere, "unknown key '" + entry.key + "' in " + context +
+                                    (guess.empty() ? "; valid keys: " + quotedList(keys)
+                                                   : "; did you mean '" + guess + "'?"));
+  }
+
+  // Where a message about a scalar should point: inside the quotes when it was quoted.
+  static SourceLocation inside(const Node& n) {
+    SourceLocation w = n.where;
+    if (n.quoted) ++w.column;
+    return w;
+  }
+
+  bool scalar(const Node& n, const ParamSpec& p, const std::string& context, const std::string& expected) {
+    if (n.isScalar()) return true;
+    diag_.error(n.where, "'" + p.name + "' in " + context + " must be " + expected + ", got " + n.kindName());
+    return false;
+  }
+
+  std::optional<double> number(const Node& n, const ParamSpec& p, const std::string& context, bool checkRange) {
+    std::string error;
+    const auto parsed = parseNumberWithUnit(n.scalar, &error);
+    if (!parsed) {
+      diag_.error(inside(n), "'" + p.name + "' in " + context + ": " + error);
+      return std::nullopt;
+    }
+    if (parsed->dimension && *parsed->dimension != p.dimension) {
+      diag_.error(inside(n), "'" + p.name + "' in " + context + ": the unit of '" + trim(n.scalar) +
+                                 "' is " + withFriendlyUnit(*parsed->dimension) + ", but '" + p.name +
+                                 "' expects " + withFriendlyUnit(p.dimension));
+      return std::nullopt;
+    }
+    if (checkRange && !p.range.contains(parsed->value)) {
+      std::ostringstream v;
+      v << parsed->value;
+      diag_.error(inside(n), "'" + p.name + "' in " + context + " is out of range: " + v.str() + " (" +
+                                 withFriendlyUnit(p.dimension) + ") is not " + p.range.str());
+      return std::nullopt;
+    }
+    return parsed->value;
+  }
+
+  std::optional<TimeFunction> function(const Node& n, const ParamSpec& p, const std::string& context) {
+    // A number (possibly with a unit) is a constant; anything else must be an expression in t.
+    if (parseNumberWithUnit(n.scalar)) {
+      const auto v = number(n, p, context, true);
+      if (!v) return std::nullopt;
+      return TimeFunction(*v);
+    }
+    std::string error;
+    auto f = TimeFunction::parse(n.scalar, &error);
+    if (!f) diag_.error(inside(n), "'" + p.name + "' in " + context + ": " + error);
+    return f;
+  }
+
+  // A vector is a list of three scalars, or one scalar "x y z" (convenient in XML attributes).
+  std::optional<std::vector<Node>> threeScalars(const Node& n, const ParamSpec& p, const std::string& context) {
+    std::vector<Node> parts;
+    if (n.isSequence()) {
+      parts = n.items;
+    } else if (n.isScalar()) {
+      std::string text = n.scalar;
+      for (char& c : text)
+        if (c == ',') c = ' ';
+      std::istringstream in(text);
+      std::string token;
+      while (in >> token) parts.push_back(Node::makeScalar(token, inside(n)));
+      // "1 2 3 mm": a trailing unit applies to all three components.
+      if (parts.size() == 4 && !parseNumberWithUnit(parts[3].scalar)) {
+        for (int i = 0; i < 3; ++i) parts[i].scalar += " " + parts[3].scalar;
+        parts.pop_back();
+      }
+    } else {
+      diag_.error(n.where, "'" + p.name + "' in " + context + " must be a list of 3 numbers, got " + n.kindName());
+      return std::nullopt;
+    }
+    if (parts.size() != 3) {
+      diag_.error(n.where, "'" + p.name + "' in " + context + " must have 3 components, got " +
+                               std::to_string(parts.size()));
+      return std::nullopt;
+    }
+    for (const auto& part : parts)
+      if (!scalar(part, p, context, "a list of 3 numbers")) return std::nullopt;
+    return parts;
+  }
+
+  void value(const Node& n, const ParamSpec& p, const std::string& context, Params& out) {
+    const SourceLocation at = n.where;
+    switch (p.type) {
+      case ParamType::Real:
+        if (!scalar(n, p, context, "a number")) return;
+        if (const auto v = number(n, p, context, true)) out.set(p.name, *v, at);
+        return;
+      case ParamType::Integer: {
+        if (!scalar(n, p, context, "an integer")) return;
+        const std::string text = trim(n.scalar);
+        char* end = nullptr;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0') {
+          diag_.error(inside(n), "'" + p.name + "' in " + context + " must be an integer, got '" + text + "'");
+          return;
+        }
+        if (!p.range.contains(static_cast<double>(v))) {
+          diag_.error(inside(n), "'" + p.name + "' in " + context + " is out of range: " + text + " is not " +
+                                     p.range.str());
+          return;
+        }
+        out.set(p.name, v, at);
+        return;
+      }
+      case ParamType::Bool: {
+        if (!scalar(n, p, context, "true or false")) return;
+        const std::string text = trim(n.scalar);
+        if (text == "true" || text == "yes" || text == "on") {
+          out.set(p.name, true, at);
+        } else if (text == "false" || text == "no" || text == "off") {
+          out.set(p.name, false, at);
+        } else {
+          diag_.error(inside(n), "'" + p.name + "' in " + context + " must be true or false, got '" + text + "'");
+        }
+        return;
+      }
+      case ParamType::String:
+        if (scalar(n, p, context, "text")) out.set(p.name, n.scalar, at);
+        return;
+      case ParamType::Choice: {
+        if (!scalar(n, p, context, "one of " + quotedList(p.choices))) return;
+        const std::string text = trim(n.scalar);
+        for (const auto& c : p.choices)
+          if (c == text) return out.set(p.name, text, at);
+        const std::string guess = closestMatch(text, p.choices);
+        diag_.error(inside(n), "'" + p.name + "' in " + context + ": unknown choice '" + text + "'" +
+                                   (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (choices: " +
+                                   quotedList(p.choices) + ")");
+        return;
+      }
+      case ParamType::Vector3: {
+        const auto parts = threeScalars(n, p, context);
+        if (!parts) return;
+        Vec3 v;
+        for (int i = 0; i < 3; ++i) {
+          const auto c = number((*parts)[i], p, context, true);
+          if (!c) return;
+          v[i] = *c;
+        }
+        out.set(p.name, v, at);
+        return;
+      }
+      case ParamType::RealFunction:
+        if (!scalar(n, p, context, "a number or an expression in t")) return;
+        if (auto f = function(n, p, context)) out.set(p.name, *f, at);
+        return;
+      case ParamType::VectorFunction: {
+        const auto parts = threeScalars(n, p, context);
+        if (!parts) return;
+        std::array<TimeFunction, 3> c;
+        for (int i = 0; i < 3; ++i) {
+          auto f = function((*parts)[i], p, context);
+          if (!f) return;
+          c[i] = *f;
+        }
+        out.set(p.name, TimeVector(c), at);
+        return;
+      }
+      case ParamType::Name: {
+        if (!scalar(n, p, context, "a name")) return;
+        auto& defined = names_[p.nameSpace];
+        if (const auto it = defined.find(n.scalar); it != defined.end()) {
+          diag_.error(n.where, p.nameSpace + " '" + n.scalar + "' is defined twice (first at line " +
+                                   std::to_string(it->second.line) + ")");
+          return;
+        }
+        defined[n.scalar] = n.where;
+        out.set(p.name, n.scalar, at);
+        return;
+      }
+      case ParamType::Reference:
+        if (!scalar(n, p, context, "a " + p.nameSpace + " name")) return;
+        references_.push_back({p.nameSpace, n.scalar, n.where, p.name});
+        out.set(p.name, n.scalar, at);
+        return;
+      case ParamType::ReferenceList: {
+        std::vector<Node> items = n.isSequence() ? n.items : std::vector<Node>{};
+        if (n.isScalar()) {  // "glass steel" or "glass, steel"
+          std::string text = n.scalar;
+          for (char& c : text)
+            if (c == ',') c = ' ';
+          std::istringstream in(text);
+          std::string token;
+          while (in >> token) items.push_back(Node::makeScalar(token, n.where));
+        } else if (!n.isSequence()) {
+          diag_.error(n.where, "'" + p.name + "' in " + context + " must be a list of " + p.nameSpace +
+                                   " names, got " + n.kindName());
+          return;
+        }
+        if (p.exactCount && items.size() != *p.exactCount) {
+          diag_.error(n.where, "'" + p.name + "' in " + context + " must name exactly " +
+                                   std::to_string(*p.exactCount) + " " + p.nameSpace + ", got " +
+                                   std::to_string(items.size()));
+          return;
+        }
+        std::vector<std::string> names;
+        for (const auto& item : items) {
+          if (!scalar(item, p, context, "a list of names")) return;
+          references_.push_back({p.nameSpace, item.scalar, item.where, p.name});
+          names.push_back(item.scalar);
+        }
+        out.set(p.name, names, at);
+        return;
+      }
+      case ParamType::Section:
+        out.set(p.name, ParamsList{map(n, *p.section, "'" + p.name + "'", false)}, at);
+        return;
+      case ParamType::SectionList:
+      case ParamType::ComponentList: {
+        ParamsList list;
+        if (n.isNull()) return out.set(p.name, list, at);
+        if (!n.isSequence()) {
+          diag_.error(n.where, "'" + p.name + "' must be a list, got " + n.kindName());
+          return;
+        }
+        for (std::size_t i = 0; i < n.items.size(); ++i) {
+          const std::string itemContext = "'" + p.name + "' item " + std::to_string(i + 1);
+          list.push_back(p.type == ParamType::SectionList ? map(n.items[i], *p.section, itemContext, false)
+                                                          : component(n.items[i], p, itemContext));
+        }
+        out.set(p.name, list, at);
+        return;
+      }
+      case ParamType::Component:
+        out.set(p.name, ParamsList{component(n, p, context)}, at);
+        return;
+    }
+  }
+
+  const Catalog& catalog_;
+  Diagnostics& diag_;
+  std::map<std::string, std::map<std::string, SourceLocation>> names_;
+  std::vector<Reference> references_;
+};
+
+}  // namespace
+
+Params validateTree(const Node& root, const Spec& rootSpec, const Catalog& catalog, Diagnostics& diagnostics) {
+  Validator v(catalog, diagnostics);
+  Params out = v.map(root, rootSpec, "the case", false);
+  v.checkReferences();
+  return out;
+}
+
+}  // namespace dpm

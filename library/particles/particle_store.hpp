@@ -1,0 +1,39 @@
+#pragma once
+// The particle store: struct of arrays. Owned particles come first, ghosts (periodic images now,
+// copies from neighbouring ranks once the MPI engine lands) after them. Every particle has a stable
+// global id, so that contact history and output never depend on the storage order.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace dpm {
+
+class ParticleStore {
+ public:
+  std::vector<Vec3> position, velocity, angularVelocity, force, torque;
+  std::vector<double> radius, invMass, invInertia;
+  std::vector<int> species;
+  std::vector<std::uint64_t> id;
+  // For a ghost: the index of the owned particle it images on this rank, or -1 if it is owned elsewhere.
+  std::vector<int> origin;
+
+  std::size_t owned() const { return owned_; }
+  std::size_t size() const { return id.size(); }
+  bool isGhost(std::size_t i) const { return i >= owned_; }
+
+  // Adds an owned particle with the next free id. Ghosts must have been cleared.
+  std::size_t addOwned(const Vec3& x, const Vec3& v, double r, double density, int speciesIndex);
+  void clearGhosts();
+  std::size_t addImage(std::size_t of, const Vec3& shift);  // a ghost copy of particle `of`, moved by `shift`
+
+  double mass(std::size_t i) const { return 1.0 / invMass[i]; }
+  std::uint64_t nextId() const { return nextId_; }
+
+ private:
+  void resize(std::size_t n);
+  std::size_t owned_ = 0;
+  std::uint64_t nextId_ = 0;
+};
+
+}  // namespace dpm

@@ -1,0 +1,25 @@
+#include "registry/builtin.hpp"
+
+#include "boundaries/boundary.hpp"
+#include "contact/slots.hpp"
+#include "insertion/inserter.hpp"
+#include "insertion/size_distribution.hpp"
+#include "io/output.hpp"
+#include "registry/catalog.hpp"
+#include "stages/stage.hpp"
+#include "walls/wall.hpp"
+
+namespace dpm {
+
+void registerBuiltinComponents(Catalog& catalog) {
+  registerNormalSlots(catalog);
+  registerTangentialSlots(catalog);
+  registerWalls(catalog);
+  registerBoundaries(catalog);
+  registerSizeDistributions(catalog);
+  registerInserters(catalog);
+  registerOutputs(catalog);
+  registerStages(catalog);
+}
+
+}  // namespace dpm

@@ -1,0 +1,21 @@
+#pragma once
+// Analysis stages run after the simulation, in the order the case lists them. Coarse-graining and
+// tracking arrive as further stage types.
+#include <filesystem>
+#include <vector>
+
+namespace dpm {
+
+class Catalog;
+class Simulation;
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  // Returns the files it wrote.
+  virtual std::vector<std::filesystem::path> run(const Simulation& simulation, const std::filesystem::path& folder) = 0;
+};
+
+void registerStages(Catalog& catalog);
+
+}  // namespace dpm

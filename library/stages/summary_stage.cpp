@@ -1,0 +1,60 @@
+// Stage 'final_state': a JSON record of the state at the end of the run (counts, energy, extent),
+// for scripts that check a run without reading VTK.
+#include <nlohmann/json.hpp>
+
+#include "core/diagnostics.hpp"
+#include "engine/simulation.hpp"
+#include "io/atomic_file.hpp"
+#include "registry/factory.hpp"
+#include "stages/stage.hpp"
+
+namespace dpm {
+namespace {
+
+class FinalStateStage final : public Stage {
+ public:
+  explicit FinalStateStage(std::string file) : file_(std::move(file)) {}
+  std::vector<std::filesystem::path> run(const Simulation& s, const std::filesystem::path& folder) override {
+    const auto& p = s.particles();
+    Vec3 lo = Vec3::Constant(0), hi = Vec3::Constant(0), centre = Vec3::Zero();
+    double mass = 0;
+    for (std::size_t i = 0; i < p.owned(); ++i) {
+      lo = i ? lo.cwiseMin(p.position[i]) : p.position[i];
+      hi = i ? hi.cwiseMax(p.position[i]) : p.position[i];
+      centre += p.mass(i) * p.position[i];
+      mass += p.mass(i);
+    }
+    if (mass > 0) centre /= mass;
+    auto vec = [](const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+    const nlohmann::json j = {{"time", s.time()},
+                              {"steps", s.steps()},
+                              {"particles", p.owned()},
+                              {"contacts", s.contactCount()},
+                              {"kinetic_energy", s.kineticEnergy()},
+                              {"mass", mass},
+                              {"centre_of_mass", vec(centre)},
+                              {"bounding_box", {{"min", vec(lo)}, {"max", vec(hi)}}}};
+    const auto target = folder / file_;
+    writeFileAtomically(target, j.dump(2) + "\n");
+    return {target};
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+void registerStages(Catalog& catalog) {
+  catalog.kind("stage", "an analysis step run after the simulation");
+  Spec s("final_state", "writes the final state's counts, kinetic energy, centre of mass and extent as JSON");
+  s.string("file", "file name inside the run folder").byDefault("final_state.json");
+  Factory<Stage>::add(catalog, "stage", std::move(s), [](const Params& p, BuildContext&) {
+    const std::string file = p.string("file");
+    if (file.empty() || file.find('/') != std::string::npos || file.find("..") != std::string::npos)
+      throw CaseError(p.whereOf("file"), "'file' must be a plain file name inside the run folder");
+    return std::make_unique<FinalStateStage>(file);
+  });
+}
+
+}  // namespace dpm

@@ -1,0 +1,81 @@
+#include "walls/plane_wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/diagnostics.hpp"
+#include "engine/build_context.hpp"
+#include "registry/factory.hpp"
+
+namespace dpm {
+
+PlaneWall::PlaneWall(int species, const Vec3& point, const Vec3& normal, TimeVector velocity)
+    : Wall(species), point_(point), normal_(normal.normalized()), velocity_(std::move(velocity)),
+      currentVelocity_(velocity_(0)) {}
+
+bool PlaneWall::distance(const Vec3& x, double range, double& d, Vec3& normal) const {
+  d = (x - point_).dot(normal_);
+  normal = normal_;
+  return d < range;
+}
+
+void PlaneWall::advance(double t, double dt) {
+  // Midpoint rule: exact for velocities linear in t, and the same sequence on every run.
+  const Vec3 v = velocity_(t + 0.5 * dt);
+  point_ += v * dt;
+  currentVelocity_ = velocity_(t + dt);
+}
+
+SurfaceMesh PlaneWall::surface(const Box& view) const {
+  // The polygon where the plane cuts the view box: intersect the 12 box edges, order by angle.
+  std::vector<Vec3> corners;
+  for (int c = 0; c < 8; ++c)
+    corners.emplace_back(c & 1 ? view.max.x() : view.min.x(), c & 2 ? view.max.y() : view.min.y(),
+                         c & 4 ? view.max.z() : view.min.z());
+  std::vector<Vec3> cut;
+  for (int a = 0; a < 8; ++a) {
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      const int b = a | bit;
+      if (b == a) continue;
+      const double da = (corners[a] - point_).dot(normal_), db = (corners[b] - point_).dot(normal_);
+      if ((da < 0) == (db < 0) || da == db) continue;
+      cut.push_back(corners[a] + (corners[b] - corners[a]) * (da / (da - db)));
+    }
+  }
+  SurfaceMesh mesh;
+  if (cut.size() < 3) {  // the plane misses the view: draw a square of the view's size at the plane
+    const Vec3 centre = view.centre() - (view.centre() - point_).dot(normal_) * normal_;
+    const Vec3 u = normal_.unitOrthogonal(), w = normal_.cross(u);
+    const double h = 0.5 * view.size().norm();
+    cut = {centre + h * (u + w), centre + h * (-u + w), centre + h * (-u - w), centre + h * (u - w)};
+  }
+  Vec3 centroid = Vec3::Zero();
+  for (const auto& p : cut) centroid += p;
+  centroid /= static_cast<double>(cut.size());
+  const Vec3 u = normal_.unitOrthogonal(), w = normal_.cross(u);
+  std::sort(cut.begin(), cut.end(), [&](const Vec3& p, const Vec3& q) {
+    return std::atan2((p - centroid).dot(w), (p - centroid).dot(u)) <
+           std::atan2((q - centroid).dot(w), (q - centroid).dot(u));
+  });
+  mesh.points = cut;
+  mesh.polygons.emplace_back();
+  for (std::size_t i = 0; i < cut.size(); ++i) mesh.polygons[0].push_back(static_cast<int>(i));
+  return mesh;
+}
+
+void registerWalls(Catalog& catalog) {
+  catalog.kind("wall", "a surface that particles collide with");
+  Spec s("plane", "an infinite plane wall; particles are on the side its normal points to");
+  s.vector("point", Dimension::Length(), "a point on the plane (at t = 0)");
+  s.vector("normal", Dimension::none(), "normal pointing towards the particles (normalised on load)");
+  s.reference("species", "species", "the material of the wall");
+  s.vectorFunction("velocity", Dimension::Velocity(), "velocity of the plane, may depend on t")
+      .byDefault("0 0 0");
+  Factory<Wall>::add(catalog, "wall", std::move(s), [](const Params& p, BuildContext& context) {
+    if (p.vector("normal").norm() == 0) throw CaseError(p.whereOf("normal"), "'normal' of a plane must not be zero");
+    return std::make_unique<PlaneWall>(context.speciesIndex(p, "species"), p.vector("point"), p.vector("normal"),
+                                       p.vectorFunction("velocity"));
+  });
+}
+
+}  // namespace dpm
