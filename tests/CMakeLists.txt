@@ -1,2 +1,27 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Unit and integration tests of the library, in one GoogleTest binary.
+file(GLOB DPM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
+add_executable(dpm_tests ${DPM_TEST_SOURCES})
+target_link_libraries(dpm_tests PRIVATE dpm GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_compile_definitions(dpm_tests PRIVATE DPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dpm_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Every deliberately bad case file gets its expected message (file, line, key, suggestion).
+add_test(NAME bad_case_corpus
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_cases/run_bad_cases.py $<TARGET_FILE:dpmapp>)
+set_tests_properties(bad_case_corpus PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# Every case in cases/ passes `dpmapp check` and an independent JSON Schema validator.
+add_test(NAME cases_validate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_cases.sh $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cases_validate PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# The command-line contract: exit codes, the schema on stdout, a short run end to end.
+add_test(NAME cli_contract
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_contract PROPERTIES LABELS "cli" TIMEOUT 600)

@@ -6,12 +6,6 @@
 
 namespace dpm {
 
-namespace {
-// A finite-state check costs one pass over the particles; every 100 steps it is under 1% of a step's cost,
-// and a blow-up is caught long before the output fills with garbage.
-constexpr long kFiniteCheckInterval = 100;
-}  // namespace
-
 RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const RunOptions& options) {
   Simulation& sim = *plan.simulation;
   for (auto& out : plan.outputs) out->open(folder);
@@ -25,11 +19,9 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   writeDue();
   while (sim.time() < sim.settings().endTime - 0.5 * dt && (options.maxSteps < 0 || sim.steps() < options.maxSteps)) {
     sim.step();
-    if (sim.steps() % kFiniteCheckInterval == 0) sim.checkFinite();
     writeDue();
     progress.update(sim.time(), sim.steps(), sim.particles().owned());
   }
-  sim.checkFinite();
   progress.finish();
   RunReport report;
   for (auto& out : plan.outputs)

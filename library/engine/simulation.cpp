@@ -25,6 +25,7 @@ void Simulation::step() {
   for (auto& w : walls_) w->advance(time_, dt);
   time_ += dt;
   ++step_;
+  checkFinite();  // one pass over the owned particles: cheap next to the forces, and stops a blow-up at once
   wrapPeriodic();
   makeGhosts();
   computeForces();
@@ -158,11 +159,17 @@ void Simulation::wallForces() {
   }
 }
 
-double Simulation::kineticEnergy() const {
+double Simulation::translationalEnergy() const {
   const auto& p = particles_;
   double e = 0;
-  for (std::size_t i = 0; i < p.owned(); ++i)
-    e += 0.5 * (p.velocity[i].squaredNorm() / p.invMass[i] + p.angularVelocity[i].squaredNorm() / p.invInertia[i]);
+  for (std::size_t i = 0; i < p.owned(); ++i) e += 0.5 * p.velocity[i].squaredNorm() / p.invMass[i];
+  return e;
+}
+
+double Simulation::rotationalEnergy() const {
+  const auto& p = particles_;
+  double e = 0;
+  for (std::size_t i = 0; i < p.owned(); ++i) e += 0.5 * p.angularVelocity[i].squaredNorm() / p.invInertia[i];
   return e;
 }
 

@@ -41,7 +41,9 @@ class Simulation {
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
   std::size_t contactCount() const { return history_.size(); }
 
-  double kineticEnergy() const;  // translational + rotational, owned particles
+  double kineticEnergy() const { return translationalEnergy() + rotationalEnergy(); }  // owned particles
+  double translationalEnergy() const;
+  double rotationalEnergy() const;
 
   struct Overlap {
     double relative = 0;      // overlap / smaller radius

@@ -16,7 +16,8 @@ void LinkedCells::build(const std::vector<Vec3>& positions, double range) {
     }
   }
   origin_ = lo;
-  const Vec3 extent = hi - lo;
+  // Non-finite positions are caught by the engine's check; here they only must not hang or crash.
+  const Vec3 extent = (hi - lo).allFinite() ? Vec3(hi - lo) : Vec3::Zero();
   // Cells no narrower than the range; and no more cells than about 8 per particle, so that a single
   // particle far away cannot make the grid huge (it only makes the cells coarser).
   double width = std::max(range, 1e-300);
@@ -36,8 +37,10 @@ void LinkedCells::build(const std::vector<Vec3>& positions, double range) {
   cellStart_.assign(static_cast<std::size_t>(cellCount()) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
-    for (int a = 0; a < 3; ++a)
-      c[a] = std::min(*dims[a] - 1, static_cast<int>((positions[i][a] - origin_[a]) * inverseWidth_[a]));
+    for (int a = 0; a < 3; ++a) {
+      const double scaled = (positions[i][a] - origin_[a]) * inverseWidth_[a];
+      c[a] = scaled > 0 ? static_cast<int>(std::min(scaled, static_cast<double>(*dims[a] - 1))) : 0;  // NaN -> 0
+    }
     cellOf[i] = cellIndex(c[0], c[1], c[2]);
     ++cellStart_[static_cast<std::size_t>(cellOf[i]) + 1];
   }

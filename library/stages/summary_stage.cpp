@@ -31,6 +31,8 @@ class FinalStateStage final : public Stage {
                               {"particles", p.owned()},
                               {"contacts", s.contactCount()},
                               {"kinetic_energy", s.kineticEnergy()},
+                              {"translational_energy", s.translationalEnergy()},
+                              {"rotational_energy", s.rotationalEnergy()},
                               {"mass", mass},
                               {"centre_of_mass", vec(centre)},
                               {"bounding_box", {{"min", vec(lo)}, {"max", vec(hi)}}}};

@@ -1,0 +1,18 @@
+# A build-time error: the lattice spacing (1.5 mm) is smaller than the particle diameter (2 mm).
+# expect: TODO
+simulation:
+  end_time: 0.01 s
+  domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}
+
+species:
+  - {name: glass, density: 2500 kg/m^3}
+
+contact_laws:
+  - normal: {type: linear_spring_dashpot, stiffness: 1000 N/m}
+
+particles:
+  - type: lattice
+    species: glass
+    radius: 1 mm
+    spacing: 1.5 mm
+    region: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

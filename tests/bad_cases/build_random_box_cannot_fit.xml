@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<!-- A build-time error: 1000 particles of radius 1 mm cannot fit into a 1 cm cube without overlap. -->
+<!-- expect: TODO -->
+<case>
+  <simulation end_time="0.01 s">
+    <domain min="0 0 0" max="0.01 0.01 0.01"/>
+  </simulation>
+  <species>
+    <item name="glass" density="2500 kg/m^3"/>
+  </species>
+  <contact_laws>
+    <item><normal type="linear_spring_dashpot" stiffness="1000 N/m"/></item>
+  </contact_laws>
+  <particles>
+    <item type="random_box" species="glass" count="1000" radius="1 mm" max_attempts="200">
+      <region min="0 0 0" max="0.01 0.01 0.01"/>
+    </item>
+  </particles>
+</case>

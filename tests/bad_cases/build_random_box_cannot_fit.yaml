@@ -1,0 +1,19 @@
+# A build-time error: 1000 particles of radius 1 mm cannot fit into a 1 cm cube without overlap.
+# expect: TODO
+simulation:
+  end_time: 0.01 s
+  domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}
+
+species:
+  - {name: glass, density: 2500 kg/m^3}
+
+contact_laws:
+  - normal: {type: linear_spring_dashpot, stiffness: 1000 N/m}
+
+particles:
+  - type: random_box
+    species: glass
+    count: 1000
+    radius: 1 mm
+    region: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}
+    max_attempts: 200

@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<!-- A build-time error: the given time step is far above t_c/10 for the stiffness of the contact law. -->
+<!-- expect: TODO -->
+<case>
+  <simulation end_time="0.01 s" time_step="1 ms">
+    <domain min="0 0 0" max="0.01 0.01 0.01"/>
+  </simulation>
+  <species>
+    <item name="glass" density="2500 kg/m^3"/>
+  </species>
+  <contact_laws>
+    <item><normal type="linear_spring_dashpot" stiffness="1000 N/m"/></item>
+  </contact_laws>
+  <particles>
+    <item type="particle" species="glass" position="0.005 0.005 0.005" radius="1 mm"/>
+  </particles>
+  <walls>
+    <item type="plane" species="glass" point="0 0 0" normal="0 0 1"/>
+  </walls>
+</case>

@@ -1,0 +1,15 @@
+# A YAML syntax error: 'density' is indented less than 'name' inside the same list item.
+# expect: yaml_syntax_bad_indentation.yaml:9:4: error: YAML syntax error:
+simulation:
+  end_time: 0.01 s
+  domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}
+
+species:
+  - name: glass
+   density: 2500 kg/m^3
+
+contact_laws:
+  - normal: {type: linear_spring_dashpot, stiffness: 1000 N/m}
+
+particles:
+  - {type: particle, species: glass, position: [0.005, 0.005, 0.005], radius: 1 mm}

@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""The command-line contract of dpmapp: subcommands, exit codes, outputs, and no lost data.
+
+Exit codes: 0 success, 1 the run failed, 2 the case is invalid, 64 usage error.
+Usage: test_cli.py <path to dpmapp> <source dir>
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+DPMAPP = pathlib.Path(sys.argv[1]).resolve()
+ROOT = pathlib.Path(sys.argv[2]).resolve()
+
+TINY = """simulation:
+  end_time: 2 ms
+  domain: {min: [0, 0, 0], max: [5 mm, 5 mm, 5 mm]}
+  gravity: [0, 0, -9.81]
+  TIME_STEP
+species:
+  - {name: g, density: 2500}
+contact_laws:
+  - normal: {type: linear_spring_dashpot, stiffness: 2500, damping: 5e-3}
+particles:
+  - {type: particle, species: g, radius: 0.5 mm, position: [2.5 mm, 2.5 mm, 0.6 mm], velocity: [0, 0, -0.5]}
+walls:
+  - {type: plane, species: g, point: [0, 0, 0], normal: [0, 0, 1]}
+outputs:
+  - {type: vtk, every_steps: 100}
+stages:
+  - {type: final_state}
+"""
+
+
+def dpmapp(*args, cwd=None):
+    return subprocess.run([str(DPMAPP), *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+class Cli(unittest.TestCase):
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="dpm_cli_"))
+
+    def write_case(self, time_step=""):
+        case = self.tmp / "tiny.yaml"
+        case.write_text(TINY.replace("TIME_STEP", time_step))
+        return case
+
+    def test_schema_is_json_and_matches_committed_copy(self):
+        run = dpmapp("schema")
+        self.assertEqual(run.returncode, 0)
+        self.assertEqual(json.loads(run.stdout), json.loads((ROOT / "schema/case.schema.json").read_text()))
+
+    def test_usage_errors_exit_64(self):
+        self.assertEqual(dpmapp("frobnicate").returncode, 64)
+        self.assertEqual(dpmapp("doc", "no_such_kind").returncode, 64)
+        self.assertEqual(dpmapp("--help").returncode, 0)
+
+    def test_doc_and_list_come_from_the_registry(self):
+        self.assertIn("plane", dpmapp("list").stdout)
+        doc = dpmapp("doc", "wall", "plane").stdout
+        self.assertIn("normal", doc)
+        self.assertIn("may vary in time", doc)
+
+    def test_run_writes_outputs_and_says_where(self):
+        case = self.write_case()
+        run = dpmapp("run", case, "-o", self.tmp / "out")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn(str(self.tmp / "out"), run.stdout)
+        self.assertTrue((self.tmp / "out/particles.pvd").exists())
+        state = json.loads((self.tmp / "out/final_state.json").read_text())
+        self.assertEqual(state["particles"], 1)
+
+    def test_case_file_alone_means_run(self):
+        case = self.write_case()
+        run = dpmapp(case, "-o", self.tmp / "short")
+        self.assertEqual(run.returncode, 0, run.stderr)
+
+    def test_existing_output_folder_is_not_overwritten(self):
+        case = self.write_case()
+        self.assertEqual(dpmapp("run", case, "-o", self.tmp / "out").returncode, 0)
+        marker = self.tmp / "out/keep.txt"
+        marker.write_text("data")
+        again = dpmapp("run", case, "-o", self.tmp / "out")
+        self.assertEqual(again.returncode, 64)
+        self.assertIn("--overwrite", again.stderr)
+        self.assertTrue(marker.exists(), "a refused run must not touch the old results")
+        self.assertEqual(dpmapp("run", case, "-o", self.tmp / "out", "--overwrite").returncode, 0)
+
+    def test_invalid_case_exits_2_before_running(self):
+        case = self.write_case("time_step: 1e-3")  # far above t_c/10
+        run = dpmapp("run", case, "-o", self.tmp / "never")
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("tiny.yaml:5:14: error: time step 0.001 s is too large", run.stderr)
+        self.assertFalse((self.tmp / "never").exists())
+
+    def test_blow_up_stops_with_exit_1_naming_the_particle(self):
+        # A particle between two walls 1% of its diameter apart, with a time step 20 times the contact
+        # duration (explicitly allowed): the contact oscillator is unstable and the energy grows without
+        # bound until it is no longer finite. The run must stop and say which particle.
+        case = self.tmp / "blowup.yaml"
+        case.write_text("""simulation:
+  end_time: 1
+  time_step: 1e-3
+  allow_unsafe_time_step: true
+  domain: {min: [0, 0, 0], max: [5 mm, 5 mm, 5 mm]}
+species:
+  - {name: g, density: 2500}
+contact_laws:
+  - normal: {type: linear_spring_dashpot, stiffness: 2500}
+particles:
+  - {type: particle, species: g, radius: 0.5 mm, position: [2 mm, 2 mm, 0.5025 mm], velocity: [0, 0, -0.01]}
+walls:
+  - {type: plane, species: g, point: [0, 0, 0], normal: [0, 0, 1]}
+  - {type: plane, species: g, point: [0, 0, 1.005 mm], normal: [0, 0, -1]}
+""")
+        run = dpmapp("run", case, "-o", self.tmp / "blow")
+        self.assertEqual(run.returncode, 1, run.stdout + run.stderr)
+        self.assertIn("particle 0 has a non-finite state", run.stderr)
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
