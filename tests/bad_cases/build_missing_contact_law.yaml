@@ -1,5 +1,5 @@
 # A build-time error: glass particles can touch the steel floor, but no law covers (glass, steel).
-# expect: TODO
+# expect: build_missing_contact_law.yaml:12:5: error: no contact law for species (glass, steel), which can touch
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

@@ -1,5 +1,5 @@
 # A build-time error: two single-particle insertions overlap (centres 1 mm apart, radii 1 mm).
-# expect: TODO
+# expect: build_overlapping_particles.yaml:15:5: error: particles overlap at the start:
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

@@ -1,5 +1,6 @@
 # A build-time error: 1000 particles of radius 1 mm cannot fit into a 1 cm cube without overlap.
-# expect: TODO
+# expect: build_random_box_cannot_fit.yaml:15:5: error: could place only 
+# expect: of 1000 particles without overlap after 200 attempts each; enlarge the region, lower 'count' or raise 'max_attempts'
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

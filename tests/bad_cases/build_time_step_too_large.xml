@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A build-time error: the given time step is far above t_c/10 for the stiffness of the contact law. -->
-<!-- expect: TODO -->
+<!-- expect: build_time_step_too_large.xml:5:44: error: time step 0.001 s is too large for the stiffest contact (glass-glass, contact duration t_c =  -->
 <case>
   <simulation end_time="0.01 s" time_step="1 ms">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>
