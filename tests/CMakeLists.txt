@@ -25,3 +25,12 @@ set_tests_properties(cases_validate PROPERTIES LABELS "cli" TIMEOUT 600)
 add_test(NAME cli_contract
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# `mpirun -np 1 dpmapp case.yaml` works (the executable is an MPI program).
+add_test(NAME mpirun_one_rank
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:dpmapp> run
+                 ${PROJECT_SOURCE_DIR}/cases/bench_b1.yaml --steps 50 -o ${CMAKE_CURRENT_BINARY_DIR}/mpirun_one_rank
+                 --overwrite)
+set_tests_properties(mpirun_one_rank PROPERTIES LABELS "cli" TIMEOUT 120
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                     PASS_REGULAR_EXPRESSION "done: 50 steps, 8000 particles")

@@ -32,13 +32,17 @@ SurfaceMesh PlaneWall::surface(const Box& view) const {
   for (int c = 0; c < 8; ++c)
     corners.emplace_back(c & 1 ? view.max.x() : view.min.x(), c & 2 ? view.max.y() : view.min.y(),
                          c & 4 ? view.max.z() : view.min.z());
+  // Corners on the plane (a wall on a face of the view), and crossings of the edges that straddle it.
+  const double tolerance = 1e-12 * view.size().norm();
   std::vector<Vec3> cut;
   for (int a = 0; a < 8; ++a) {
+    const double da = (corners[a] - point_).dot(normal_);
+    if (std::abs(da) <= tolerance) cut.push_back(corners[a]);
     for (int bit = 1; bit < 8; bit <<= 1) {
       const int b = a | bit;
       if (b == a) continue;
-      const double da = (corners[a] - point_).dot(normal_), db = (corners[b] - point_).dot(normal_);
-      if ((da < 0) == (db < 0) || da == db) continue;
+      const double db = (corners[b] - point_).dot(normal_);
+      if (std::abs(da) <= tolerance || std::abs(db) <= tolerance || (da < 0) == (db < 0)) continue;
       cut.push_back(corners[a] + (corners[b] - corners[a]) * (da / (da - db)));
     }
   }

@@ -1,7 +1,7 @@
 # Two independent build-time errors: a time step too large for the stiffness, and two overlapping particles.
 # Both must be reported in the same pass.
-# expect: TODO
-# expect: TODO
+# expect: many_build_errors_time_step_and_overlap.yaml:7:14: error: time step 0.001 s is too large for the stiffest contact (glass-glass
+# expect: many_build_errors_time_step_and_overlap.yaml:18:5: error: particles overlap at the start:
 simulation:
   end_time: 0.01 s
   time_step: 1 ms

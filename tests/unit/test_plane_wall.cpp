@@ -42,3 +42,14 @@ TEST(PlaneWall, SurfaceIsTheCutThroughTheViewBox) {
   ASSERT_EQ(mesh.polygons.size(), 1u);
   EXPECT_EQ(mesh.polygons[0].size(), 4u);
 }
+
+TEST(PlaneWall, WallOnAFaceOfTheViewIsThatFace) {
+  const PlaneWall wall(0, Vec3(0, 0, 0), Vec3(1, 0, 0), TimeVector());
+  const SurfaceMesh mesh = wall.surface(Box{Vec3(0, 0, 0), Vec3(1, 2, 3)});
+  ASSERT_EQ(mesh.points.size(), 4u);
+  for (const auto& p : mesh.points) {
+    EXPECT_DOUBLE_EQ(p.x(), 0);
+    EXPECT_TRUE(p.y() == 0 || p.y() == 2);
+    EXPECT_TRUE(p.z() == 0 || p.z() == 3);
+  }
+}
