@@ -73,7 +73,8 @@ int checkCommand(const std::vector<std::string>& cases) {
     try {
       const LoadedCase loaded = loadCase(path);
       const RunPlan plan = buildRun(loaded);
-      fmt::print("{}: ok ({})\n", path, plan.notes.empty() ? "" : plan.notes.front());
+      fmt::print("{}: ok\n", path);
+      for (const auto& note : plan.notes) fmt::print("  {}\n", note);
     } catch (const CaseError& e) {
       worst = reportCaseError(e);
     }

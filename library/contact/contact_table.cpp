@@ -10,6 +10,10 @@
 namespace dpm {
 namespace {
 
+std::string slotNames(const Params& entry) {
+  return entry.section("normal").type + (entry.has("tangential") ? " + " + entry.section("tangential").type : "");
+}
+
 PairLaw resolve(const Params& entry, BuildContext& context) {
   PairLaw law;
   Factory<NormalSlot>::make(entry.section("normal"), context)->configure(law);
@@ -32,11 +36,14 @@ PairLaw mix(const PairLaw& a, const PairLaw& b) {
 }  // namespace
 
 ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& species,
-                                 const std::vector<std::pair<int, int>>& needed, BuildContext& context) {
+                                 const std::vector<std::pair<int, int>>& needed, BuildContext& context,
+                                 std::vector<std::string>& notes) {
   Diagnostics errors;
   std::map<std::pair<int, int>, PairLaw> listed;
   std::map<std::pair<int, int>, SourceLocation> listedAt;
+  std::map<std::pair<int, int>, std::string> listedSlots;
   std::optional<PairLaw> fallback;
+  std::string fallbackSlots;
   SourceLocation fallbackAt;
   for (const auto& entry : laws) {
     if (!entry.has("species")) {
@@ -46,6 +53,7 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
         continue;
       }
       fallback = resolve(entry, context);
+      fallbackSlots = slotNames(entry);
       fallbackAt = entry.where;
       continue;
     }
@@ -59,6 +67,7 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
       continue;
     }
     listed[{a, b}] = resolve(entry, context);
+    listedSlots[{a, b}] = slotNames(entry);
     listedAt[{a, b}] = entry.whereOf("species");
   }
 
@@ -68,12 +77,17 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
   for (auto [a, b] : needed) {
     if (a > b) std::swap(a, b);
     PairLaw law;
+    const std::string pair = "contact " + species[a].name + "-" + species[b].name + ": ";
     if (const auto it = listed.find({a, b}); it != listed.end()) {
       law = it->second;
+      notes.push_back(pair + listedSlots[{a, b}]);
     } else if (fallback) {
       law = *fallback;
+      notes.push_back(pair + fallbackSlots + " (the default law)");
     } else if (listed.count({a, a}) && listed.count({b, b})) {
       law = mix(listed[{a, a}], listed[{b, b}]);
+      notes.push_back(pair + "harmonic mean of the " + species[a].name + "-" + species[a].name + " and " +
+                      species[b].name + "-" + species[b].name + " laws");
     } else {
       const SourceLocation at = laws.empty() ? species[a].where : laws.front().where;
       errors.error(at, "no contact law for species (" + species[a].name + ", " + species[b].name +

@@ -86,13 +86,14 @@ RunPlan buildRun(const LoadedCase& loaded) {
   // Which species pairs can touch: particle-particle and particle-wall.
   std::set<int> particleSpecies;
   for (std::size_t i = 0; i < particles.owned(); ++i) particleSpecies.insert(particles.species[i]);
-  std::vector<std::pair<int, int>> needed;
+  std::set<std::pair<int, int>> touching;
   for (int a : particleSpecies) {
     for (int b : particleSpecies)
-      if (a <= b) needed.emplace_back(a, b);
-    for (const auto& w : walls) needed.emplace_back(w->species(), a);
+      if (a <= b) touching.emplace(a, b);
+    for (const auto& w : walls) touching.emplace(std::min(a, w->species()), std::max(a, w->species()));
   }
-  ContactTable laws = ContactTable::build(root.list("contact_laws"), species, needed, context);
+  const std::vector<std::pair<int, int>> needed(touching.begin(), touching.end());
+  ContactTable laws = ContactTable::build(root.list("contact_laws"), species, needed, context, plan.notes);
 
   // The time step: derived from the fastest contact, or the user's, checked against it.
   const SafeStep safe = safeTimeStep(particles, laws, walls, species);
