@@ -27,6 +27,8 @@ Box readBox(const Params& p) {
 
 void commonKeys(Spec& s) {
   s.reference("species", "species", "material of the inserted particles");
+  s.component("radius", "size_distribution", "particle radius (a number, or a size distribution)")
+      .shorthand("constant", "value");
   s.vector("velocity", Dimension::Velocity(), "initial velocity of every particle").byDefault("0 0 0");
   s.real("random_velocity", Dimension::Velocity(),
          "adds to each velocity component a uniform random value in [-a, a], then removes the mean")
@@ -206,8 +208,6 @@ void registerInserters(Catalog& catalog) {
   {
     Spec s("lattice", "particles on a simple cubic or FCC lattice filling a box");
     commonKeys(s);
-    s.component("radius", "size_distribution", "particle radius (a number, or a size distribution)")
-        .shorthand("constant", "value");
     s.section("region", boxSpec(), "the box to fill");
     s.real("spacing", Dimension::Length(), "nearest-neighbour distance of lattice sites").in(Range::positive());
     s.choice("arrangement", {"simple_cubic", "fcc"}, "lattice type").byDefault("simple_cubic");
@@ -218,8 +218,6 @@ void registerInserters(Catalog& catalog) {
   {
     Spec s("random_box", "a number of particles at random positions in a box, without overlap");
     commonKeys(s);
-    s.component("radius", "size_distribution", "particle radius (a number, or a size distribution)")
-        .shorthand("constant", "value");
     s.section("region", boxSpec(), "the box the particles are placed in (entirely, except across periodic faces)");
     s.integer("count", "number of particles").in(Range::atLeast(1));
     s.integer("max_attempts", "random trials per particle before giving up").byDefault("1000").in(Range::atLeast(1));
