@@ -10,11 +10,17 @@ namespace {
 
 class PeriodicBoundary final : public Boundary {
  public:
-  explicit PeriodicBoundary(int axis) : axis_(axis) {}
-  void configure(Topology& topology) const override { topology.periodic[static_cast<std::size_t>(axis_)] = true; }
+  PeriodicBoundary(int axis, SourceLocation where) : axis_(axis), where_(std::move(where)) {}
+  void configure(Topology& topology) const override {
+    bool& periodic = topology.periodic[static_cast<std::size_t>(axis_)];
+    if (periodic)
+      throw CaseError(where_, std::string("axis ") + char('x' + axis_) + " is already periodic (given twice)");
+    periodic = true;
+  }
 
  private:
   int axis_;
+  SourceLocation where_;
 };
 
 }  // namespace
@@ -24,7 +30,7 @@ void registerBoundaries(Catalog& catalog) {
   Spec s("periodic", "periodic in one axis, between the domain's faces in that axis");
   s.choice("axis", {"x", "y", "z"}, "the periodic axis");
   Factory<Boundary>::add(catalog, "boundary", std::move(s), [](const Params& p, BuildContext&) {
-    return std::make_unique<PeriodicBoundary>(p.string("axis")[0] - 'x');
+    return std::make_unique<PeriodicBoundary>(p.string("axis")[0] - 'x', p.whereOf("axis"));
   });
 }
 

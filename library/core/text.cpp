@@ -2,38 +2,46 @@
 
 #include <algorithm>
 #include <cctype>
+#include <sstream>
 
 namespace dpm {
 
-int editDistance(const std::string& a, const std::string& b) {
+namespace {
+// Edit cost in half units: a change of case only costs half an edit, so that 'mmm' is closer to 'mm'
+// than to 'Mm' (units are case-sensitive), while 'Plane' still matches 'plane'.
+int halfEditDistance(const std::string& a, const std::string& b) {
   const std::size_t n = a.size(), m = b.size();
   std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = 2 * static_cast<int>(i);
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = 2 * static_cast<int>(j);
+  auto cost = [](char x, char y) { return x == y ? 0 : (std::tolower(x) == std::tolower(y) ? 1 : 2); };
   for (std::size_t i = 1; i <= n; ++i) {
     for (std::size_t j = 1; j <= m; ++j) {
-      const int cost = std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      d[i][j] = std::min({d[i - 1][j] + 2, d[i][j - 1] + 2, d[i - 1][j - 1] + cost(a[i - 1], b[j - 1])});
+      if (i > 1 && j > 1 && cost(a[i - 1], b[j - 2]) == 0 && cost(a[i - 2], b[j - 1]) == 0)
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 2);
     }
   }
   return d[n][m];
 }
+}  // namespace
+
+int editDistance(const std::string& a, const std::string& b) { return (halfEditDistance(a, b) + 1) / 2; }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   int bestDistance = 1 << 30;
   for (const auto& c : candidates) {
-    const int dist = editDistance(word, c);
+    const int dist = halfEditDistance(word, c);
     if (dist < bestDistance) {
       bestDistance = dist;
       best = c;
     }
   }
-  // A suggestion is only useful when it is plausibly a typo: allow about one edit per three letters.
-  const int allowed = std::max(1, static_cast<int>(word.size()) / 3);
-  return bestDistance <= allowed ? best : std::string();
+  // A suggestion is only useful when it is plausibly a typo: one edit for short words, then about one
+  // edit per three letters, at least two ('plain' -> 'plane').
+  const int allowed = word.size() <= 3 ? 1 : std::max(2, static_cast<int>(word.size()) / 3);
+  return bestDistance <= 2 * allowed ? best : std::string();
 }
 
 std::string quotedList(const std::vector<std::string>& items) {
@@ -43,6 +51,12 @@ std::string quotedList(const std::vector<std::string>& items) {
     out += "'" + items[i] + "'";
   }
   return out.empty() ? "(none)" : out;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 std::string trim(const std::string& s) {

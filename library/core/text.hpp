@@ -16,4 +16,7 @@ std::string quotedList(const std::vector<std::string>& items);
 
 std::string trim(const std::string& s);
 
+// A number as a person would write it in a message: "0.001", "5.1e-05".
+std::string formatNumber(double v);
+
 }  // namespace dpm

@@ -106,6 +106,10 @@ std::optional<Quantity> parseUnit(const std::string& unitText, std::string* erro
         if (error) *error = "missing exponent after '^' in unit '" + unit + "'";
         return std::nullopt;
       }
+      if (e < -12 || e > 12) {  // also keeps the cast below from wrapping round
+        if (error) *error = "exponent " + std::to_string(e) + " out of range in unit '" + unit + "'";
+        return std::nullopt;
+      }
       exponent = static_cast<int>(e);
       i = static_cast<std::size_t>(end - unit.c_str());
     }

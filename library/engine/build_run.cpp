@@ -9,6 +9,7 @@
 
 #include "contact/contact_table.hpp"
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 #include "engine/build_context.hpp"
 #include "engine/time_step.hpp"
 #include "insertion/inserter.hpp"
@@ -35,12 +36,6 @@ void throwIfAny(const Diagnostics& errors) {
   if (!errors.empty()) throw CaseError(errors);
 }
 
-std::string format(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 RunPlan buildRun(const LoadedCase& loaded) {
@@ -65,7 +60,13 @@ RunPlan buildRun(const LoadedCase& loaded) {
   std::mt19937_64 rng(static_cast<std::uint64_t>(sim.integer("seed")));
   BuildContext context(species, settings.domain, settings.endTime, rng);
 
-  for (const auto& b : buildAll<Boundary>(root.list("boundaries"), context, errors)) b->configure(context.topology);
+  for (const auto& b : buildAll<Boundary>(root.list("boundaries"), context, errors)) {
+    try {
+      b->configure(context.topology);
+    } catch (const CaseError& e) {
+      for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
+    }
+  }
   settings.topology = context.topology;
   auto walls = buildAll<Wall>(root.list("walls"), context, errors);
   auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
@@ -74,7 +75,10 @@ RunPlan buildRun(const LoadedCase& loaded) {
   throwIfAny(errors);
 
   ParticleStore particles;
+  const ParamsList& insertions = root.list("particles");
+  std::vector<std::uint64_t> firstIdOf;  // the first particle id each insertion made
   for (auto& inserter : inserters) {
+    firstIdOf.push_back(particles.nextId());
     try {
       inserter->insert(particles, context);
     } catch (const CaseError& e) {
@@ -93,8 +97,15 @@ RunPlan buildRun(const LoadedCase& loaded) {
     for (const auto& w : walls) touching.emplace(std::min(a, w->species()), std::max(a, w->species()));
   }
   const std::vector<std::pair<int, int>> needed(touching.begin(), touching.end());
-  ContactTable laws = ContactTable::build(root.list("contact_laws"), species, needed, context, plan.notes);
+  ContactTable laws;
+  try {
+    laws = ContactTable::build(root.list("contact_laws"), species, needed, context, plan.notes);
+  } catch (const CaseError& e) {
+    for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
+    throw CaseError(errors);  // without laws there is no time step and no scene to check further
+  }
 
+  // From here on, problems are collected and reported together after the scene is built.
   // The time step: derived from the fastest contact, or the user's, checked against it.
   const SafeStep safe = safeTimeStep(particles, laws, walls, species);
   if (sim.has("time_step")) {
@@ -102,22 +113,22 @@ RunPlan buildRun(const LoadedCase& loaded) {
     if (safe.contactDuration > 0 && settings.timeStep > safe.contactDuration / kLargestStepFraction &&
         !sim.boolean("allow_unsafe_time_step")) {
       errors.error(sim.whereOf("time_step"),
-                   "time step " + format(settings.timeStep) + " s is too large for the stiffest contact (" +
-                       safe.pair + ", contact duration t_c = " + format(safe.contactDuration) +
-                       " s); use at most t_c/" + format(kLargestStepFraction) + " = " +
-                       format(safe.contactDuration / kLargestStepFraction) + " s, leave 'time_step' out for t_c/" +
-                       format(kDefaultStepFraction) + ", or set 'allow_unsafe_time_step: true'");
+                   "time step " + formatNumber(settings.timeStep) + " s is too large for the stiffest contact (" +
+                       safe.pair + ", contact duration t_c = " + formatNumber(safe.contactDuration) +
+                       " s); use at most t_c/" + formatNumber(kLargestStepFraction) + " = " +
+                       formatNumber(safe.contactDuration / kLargestStepFraction) + " s, leave 'time_step' out for t_c/" +
+                       formatNumber(kDefaultStepFraction) + ", or set 'allow_unsafe_time_step: true'");
     }
-    plan.notes.push_back("time step " + format(settings.timeStep) + " s (given)" +
-                         (safe.contactDuration > 0 ? ", t_c/" + format(safe.contactDuration / settings.timeStep) : ""));
+    plan.notes.push_back("time step " + formatNumber(settings.timeStep) + " s (given)" +
+                         (safe.contactDuration > 0 ? ", t_c/" + formatNumber(safe.contactDuration / settings.timeStep) : ""));
   } else if (safe.contactDuration > 0) {
     settings.timeStep = safe.contactDuration / kDefaultStepFraction;
-    plan.notes.push_back("time step " + format(settings.timeStep) + " s = t_c/" + format(kDefaultStepFraction) +
-                         " (t_c = " + format(safe.contactDuration) + " s, " + safe.pair + ")");
+    plan.notes.push_back("time step " + formatNumber(settings.timeStep) + " s = t_c/" + formatNumber(kDefaultStepFraction) +
+                         " (t_c = " + formatNumber(safe.contactDuration) + " s, " + safe.pair + ")");
   } else {
     errors.error(sim.where, "cannot derive a time step: no particles can touch anything; give 'time_step'");
+    settings.timeStep = settings.endTime;  // only to build the scene for the remaining checks
   }
-  throwIfAny(errors);
 
   // A periodic axis must be long enough that a particle never meets two images of the same neighbour.
   double largest = 0;
@@ -125,16 +136,32 @@ RunPlan buildRun(const LoadedCase& loaded) {
   for (int a = 0; a < 3; ++a)
     if (settings.topology.periodic[static_cast<std::size_t>(a)] && settings.domain.size()[a] < 4 * largest)
       errors.error(domain.where, std::string("the domain is too short in the periodic axis ") + char('x' + a) +
-                                     ": " + format(settings.domain.size()[a]) +
+                                     ": " + formatNumber(settings.domain.size()[a]) +
                                      " m is less than four radii of the largest particle");
-  throwIfAny(errors);
 
   const std::size_t count = particles.owned();
   plan.simulation = std::make_unique<Simulation>(settings, std::move(species), std::move(laws), std::move(walls),
                                                  std::move(particles));
   if (const auto overlap = plan.simulation->largestOverlap(); overlap.relative > kInitialOverlapTolerance) {
-    errors.error(root.whereOf("particles"), "particles overlap at the start: " + overlap.description +
-                                                "; move them apart, or shrink them, before the run");
+    // Name the insertions (and wall) involved, which is what the user can edit.
+    auto insertionOf = [&](std::uint64_t id) {
+      std::size_t k = 0;
+      while (k + 1 < firstIdOf.size() && firstIdOf[k + 1] <= id) ++k;
+      return k;
+    };
+    auto describe = [&](std::uint64_t id) {
+      const std::size_t k = insertionOf(id);
+      return "particle " + std::to_string(id) + " (from insertion " + std::to_string(k + 1) + " at line " +
+             std::to_string(insertions[k].where.line) + ")";
+    };
+    const std::uint64_t later = overlap.wall < 0 ? overlap.second : overlap.first;
+    const std::string what = overlap.wall < 0
+                                 ? describe(overlap.first) + " and " + describe(overlap.second)
+                                 : describe(overlap.first) + " and wall " + std::to_string(overlap.wall + 1) +
+                                       " (line " + std::to_string(root.list("walls")[overlap.wall].where.line) + ")";
+    errors.error(insertions[insertionOf(later)].where,
+                 "particles overlap at the start: " + what + " overlap by " + formatNumber(overlap.depth) + " m (" +
+                     formatNumber(100 * overlap.relative) + "% of the smaller radius); move them apart or make them smaller");
   }
   throwIfAny(errors);
   plan.notes.push_back(std::to_string(count) + " particles, " + std::to_string(plan.simulation->walls().size()) +

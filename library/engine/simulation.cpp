@@ -192,26 +192,21 @@ namespace dpm {
 Simulation::Overlap Simulation::largestOverlap() const {
   const auto& p = particles_;
   Overlap worst;
-  auto consider = [&](double overlap, double radius, const std::string& what) {
-    if (overlap / radius <= worst.relative) return;
-    std::ostringstream m;
-    m << what << " overlap by " << overlap << " m (" << 100 * overlap / radius << "% of the smaller radius)";
-    worst = {overlap / radius, m.str()};
+  auto consider = [&](double depth, double radius, std::uint64_t a, std::uint64_t b, int wall) {
+    if (depth / radius > worst.relative) worst = {depth / radius, depth, a, b, wall};
   };
   cells_.forEachPair([&](int a, int b) {
     const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
     if (p.isGhost(i) && p.isGhost(j)) return;
-    const double overlap = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
-    if (overlap > 0)
-      consider(overlap, std::min(p.radius[i], p.radius[j]),
-               "particles " + std::to_string(p.id[i]) + " and " + std::to_string(p.id[j]));
+    const double depth = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
+    if (depth > 0) consider(depth, std::min(p.radius[i], p.radius[j]), std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]), -1);
   });
   for (std::size_t w = 0; w < walls_.size(); ++w)
     for (std::size_t i = 0; i < p.owned(); ++i) {
       double d;
       Vec3 n;
       if (walls_[w]->distance(p.position[i], p.radius[i], d, n))
-        consider(p.radius[i] - d, p.radius[i], "particle " + std::to_string(p.id[i]) + " and wall " + std::to_string(w + 1));
+        consider(p.radius[i] - d, p.radius[i], p.id[i], 0, static_cast<int>(w));
     }
   return worst;
 }

@@ -46,8 +46,10 @@ class Simulation {
   double rotationalEnergy() const;
 
   struct Overlap {
-    double relative = 0;      // overlap / smaller radius
-    std::string description;  // which particles (or wall), how much
+    double relative = 0;  // overlap / smaller radius
+    double depth = 0;     // m
+    std::uint64_t first = 0, second = 0;  // particle ids; `second` is unused for a wall
+    int wall = -1;                        // index of the wall, or -1 for two particles
   };
   // The largest overlap between particles, or between a particle and a wall, at this moment.
   Overlap largestOverlap() const;  // translational + rotational, owned particles

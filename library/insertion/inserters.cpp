@@ -1,8 +1,10 @@
 // Initial insertion: one particle, a lattice, or random positions without overlap in a box.
 #include <cmath>
+#include <sstream>
 #include <unordered_map>
 
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 #include "engine/build_context.hpp"
 #include "insertion/inserter.hpp"
 #include "insertion/size_distribution.hpp"
@@ -87,9 +89,9 @@ class LatticeInserter final : public Inserter {
   LatticeInserter(const Params& p, BuildContext& context)
       : common_(p, context), region_(readBox(p)), spacing_(p.real("spacing")), fcc_(p.string("arrangement") == "fcc") {
     if (spacing_ < 2 * common_.radius->largest())
-      throw CaseError(p.whereOf("spacing"), "lattice spacing is smaller than the largest particle diameter (" +
-                                                std::to_string(2 * common_.radius->largest()) +
-                                                " m): the particles would overlap");
+      throw CaseError(p.whereOf("spacing"), "lattice spacing " + formatNumber(spacing_) +
+                                                " m is smaller than the largest particle diameter " +
+                                                formatNumber(2 * common_.radius->largest()) + " m: the particles would overlap");
   }
 
   void insert(ParticleStore& particles, BuildContext& context) override {

@@ -29,6 +29,10 @@ std::optional<Node> readCaseFile(const std::string& path, Diagnostics& diagnosti
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
+  if (buffer.str().find_first_not_of(" \t\r\n") == std::string::npos) {
+    diagnostics.error({path, 0, 0}, "the case file is empty");
+    return std::nullopt;
+  }
   const auto dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   if (ext == "xml") return readXml(buffer.str(), path, diagnostics);

@@ -46,6 +46,9 @@ struct MapEntry {
   Node value;
 };
 
+// Deeper nesting than this is refused by both readers: no case needs it, and it keeps recursion bounded.
+inline constexpr int kMaxNesting = 100;
+
 // Reads a case file; the format is chosen by extension (.yaml/.yml or .xml). Syntax errors are added
 // to `diagnostics` and nullopt is returned.
 std::optional<Node> readCaseFile(const std::string& path, Diagnostics& diagnostics);

@@ -1,6 +1,6 @@
 #include "params/spec.hpp"
 
-#include <sstream>
+#include "core/text.hpp"
 
 namespace dpm {
 
@@ -11,11 +11,7 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::str() const {
-  auto num = [](double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  };
+  const auto num = formatNumber;
   if (min && max)
     return std::string("in ") + (minOpen ? "(" : "[") + num(*min) + ", " + num(*max) + (maxOpen ? ")" : "]");
   if (min) return (minOpen ? "> " : ">= ") + num(*min);

@@ -1,7 +1,9 @@
 #include "params/validate.hpp"
 
+#include <cerrno>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/text.hpp"
@@ -32,8 +34,9 @@ class Validator {
     std::map<std::string, const MapEntry*> seen;
     for (const auto& entry : node.entries) {
       if (const auto it = seen.find(entry.key); it != seen.end()) {
-        diag_.error(entry.keyWhere, "duplicate key '" + entry.key + "' in " + context + " (first given at line " +
-                                        std::to_string(it->second->keyWhere.line) + ")");
+        diag_.error(entry.keyWhere, "duplicate key '" + entry.key + "' in " + context + " (first given at " +
+                                        std::to_string(it->second->keyWhere.line) + ":" +
+                                        std::to_string(it->second->keyWhere.column) + ")");
         continue;
       }
       seen[entry.key] = &entry;
@@ -104,6 +107,8 @@ class Validator {
 
   void checkReferences() {
     for (const auto& r : references_) {
+      // After an error in the list that defines these names, "undefined" would mostly be a knock-on.
+      if (incomplete_.count(r.nameSpace)) continue;
       const auto& defined = names_[r.nameSpace];
       if (defined.count(r.name)) continue;
       std::vector<std::string> known;
@@ -142,6 +147,9 @@ class Validator {
     std::string error;
     const auto parsed = parseNumberWithUnit(n.scalar, &error);
     if (!parsed) {
+      if (p.type != ParamType::RealFunction && p.type != ParamType::VectorFunction && TimeFunction::parse(n.scalar, nullptr))
+        error = "'" + trim(n.scalar) + "' is an expression, but '" + p.name +
+                "' does not vary in time: give a number (with an optional unit)";
       diag_.error(inside(n), "'" + p.name + "' in " + context + ": " + error);
       return std::nullopt;
     }
@@ -174,18 +182,31 @@ class Validator {
     return f;
   }
 
+  // Splits "a b c" or "a, b, c" into scalars, each placed at its own column (single-line values).
+  static std::vector<Node> splitScalar(const Node& n) {
+    std::vector<Node> parts;
+    const SourceLocation start = inside(n);
+    const std::string& text = n.scalar;
+    std::size_t i = 0;
+    while (i < text.size()) {
+      while (i < text.size() && (text[i] == ' ' || text[i] == ',' || text[i] == '\t')) ++i;
+      const std::size_t begin = i;
+      while (i < text.size() && text[i] != ' ' && text[i] != ',' && text[i] != '\t') ++i;
+      if (i == begin) break;
+      SourceLocation at = start;
+      at.column += static_cast<int>(begin);
+      parts.push_back(Node::makeScalar(text.substr(begin, i - begin), at));
+    }
+    return parts;
+  }
+
   // A vector is a list of three scalars, or one scalar "x y z" (convenient in XML attributes).
   std::optional<std::vector<Node>> threeScalars(const Node& n, const ParamSpec& p, const std::string& context) {
     std::vector<Node> parts;
     if (n.isSequence()) {
       parts = n.items;
     } else if (n.isScalar()) {
-      std::string text = n.scalar;
-      for (char& c : text)
-        if (c == ',') c = ' ';
-      std::istringstream in(text);
-      std::string token;
-      while (in >> token) parts.push_back(Node::makeScalar(token, inside(n)));
+      parts = splitScalar(n);
       // "1 2 3 mm": a trailing unit applies to all three components.
       if (parts.size() == 4 && !parseNumberWithUnit(parts[3].scalar)) {
         for (int i = 0; i < 3; ++i) parts[i].scalar += " " + parts[3].scalar;
@@ -197,7 +218,11 @@ class Validator {
     }
     if (parts.size() != 3) {
       diag_.error(n.where, "'" + p.name + "' in " + context + " must have 3 components, got " +
-                               std::to_string(parts.size()));
+                               std::to_string(parts.size()) +
+                               (n.isScalar() && parts.size() > 3
+                                    ? " (in one string, spaces and commas separate the components; write "
+                                      "expressions without spaces, or use a list)"
+                                    : ""));
       return std::nullopt;
     }
     for (const auto& part : parts)
@@ -216,7 +241,12 @@ class Validator {
         if (!scalar(n, p, context, "an integer")) return;
         const std::string text = trim(n.scalar);
         char* end = nullptr;
+        errno = 0;
         const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (errno == ERANGE) {
+          diag_.error(inside(n), "'" + p.name + "' in " + context + " is out of range: " + text + " is too large");
+          return;
+        }
         if (text.empty() || *end != '\0') {
           diag_.error(inside(n), "'" + p.name + "' in " + context + " must be an integer, got '" + text + "'");
           return;
@@ -303,12 +333,7 @@ class Validator {
       case ParamType::ReferenceList: {
         std::vector<Node> items = n.isSequence() ? n.items : std::vector<Node>{};
         if (n.isScalar()) {  // "glass steel" or "glass, steel"
-          std::string text = n.scalar;
-          for (char& c : text)
-            if (c == ',') c = ' ';
-          std::istringstream in(text);
-          std::string token;
-          while (in >> token) items.push_back(Node::makeScalar(token, n.where));
+          items = splitScalar(n);
         } else if (!n.isSequence()) {
           diag_.error(n.where, "'" + p.name + "' in " + context + " must be a list of " + p.nameSpace +
                                    " names, got " + n.kindName());
@@ -330,7 +355,7 @@ class Validator {
         return;
       }
       case ParamType::Section:
-        out.set(p.name, ParamsList{map(n, *p.section, "'" + p.name + "'", false)}, at);
+        out.set(p.name, ParamsList{map(n, *p.section, "'" + p.name + "'" + (context == "the case" ? "" : " of " + context), false)}, at);
         return;
       case ParamType::SectionList:
       case ParamType::ComponentList: {
@@ -338,12 +363,16 @@ class Validator {
         if (n.isNull()) return out.set(p.name, list, at);
         if (!n.isSequence()) {
           diag_.error(n.where, "'" + p.name + "' must be a list, got " + n.kindName());
+          markNamesIncomplete(p);
           return;
         }
         for (std::size_t i = 0; i < n.items.size(); ++i) {
           const std::string itemContext = "'" + p.name + "' item " + std::to_string(i + 1);
           list.push_back(p.type == ParamType::SectionList ? map(n.items[i], *p.section, itemContext, false)
                                                           : component(n.items[i], p, itemContext));
+          if (p.section)
+            for (const auto& q : p.section->params())
+              if (q.type == ParamType::Name && !list.back().has(q.name)) markNamesIncomplete(p);
         }
         out.set(p.name, list, at);
         return;
@@ -354,8 +383,16 @@ class Validator {
     }
   }
 
+  // An item of a list that defines names (species) has no valid name: some names are missing.
+  void markNamesIncomplete(const ParamSpec& list) {
+    if (!list.section) return;
+    for (const auto& q : list.section->params())
+      if (q.type == ParamType::Name) incomplete_.insert(q.nameSpace);
+  }
+
   const Catalog& catalog_;
   Diagnostics& diag_;
+  std::set<std::string> incomplete_;
   std::map<std::string, std::map<std::string, SourceLocation>> names_;
   std::vector<Reference> references_;
 };

@@ -38,31 +38,45 @@ struct Converter {
   const std::string& file;
   const char* buffer;
   const LineIndex& lines;
+  Diagnostics& diagnostics;
 
   SourceLocation where(const char* p) const { return lines.at(file, p - buffer); }
   // Element names point just after '<' inside the in-place buffer; step back to the '<'.
   SourceLocation whereElement(const pugi::xml_node& e) const { return where(e.name() - 1); }
 
-  Node convert(const pugi::xml_node& element) const {
+  Node convert(const pugi::xml_node& element, int depth) const {
     Node n;
     n.where = whereElement(element);
+    if (depth > kMaxNesting) {
+      diagnostics.error(n.where, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+      return n;
+    }
     std::vector<pugi::xml_node> children;
     std::string text;
     const char* textStart = nullptr;
     for (auto child : element.children()) {
       if (child.type() == pugi::node_element) children.push_back(child);
       if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
-        if (!textStart) textStart = child.value();
-        text += child.value();
+        const std::string piece = child.value();
+        const std::size_t visible = piece.find_first_not_of(" \t\r\n");
+        if (!textStart && visible != std::string::npos) textStart = child.value() + visible;  // where the text starts
+        text += piece;
       }
     }
     const bool hasAttributes = element.first_attribute();
     const bool allItems = !children.empty() && std::all_of(children.begin(), children.end(), [](auto& c) {
       return std::strcmp(c.name(), "item") == 0;
     });
+    const std::size_t firstText = text.find_first_not_of(" \t\r\n");
+    if ((hasAttributes || !children.empty()) && firstText != std::string::npos) {
+      const std::size_t lastText = text.find_last_not_of(" \t\r\n");
+      diagnostics.error(where(textStart),
+                        "text '" + text.substr(firstText, lastText - firstText + 1) + "' inside <" + element.name() +
+                            ">, which also has keys (attributes or child elements); give it a key of its own");
+    }
     if (allItems && !hasAttributes) {
       n.kind = Node::Kind::Sequence;
-      for (auto& c : children) n.items.push_back(convert(c));
+      for (auto& c : children) n.items.push_back(convert(c, depth + 1));
     } else if (hasAttributes || !children.empty()) {
       n.kind = Node::Kind::Map;
       for (auto a : element.attributes()) {
@@ -72,7 +86,7 @@ struct Converter {
         value.where = where(a.value());
         n.entries.push_back({a.name(), where(a.name()), std::move(value)});
       }
-      for (auto& c : children) n.entries.push_back({c.name(), whereElement(c), convert(c)});
+      for (auto& c : children) n.entries.push_back({c.name(), whereElement(c), convert(c, depth + 1)});
     } else {
       std::size_t first = text.find_first_not_of(" \t\r\n");
       if (first == std::string::npos) {
@@ -81,7 +95,7 @@ struct Converter {
         n.kind = Node::Kind::Scalar;
         const std::size_t last = text.find_last_not_of(" \t\r\n");
         n.scalar = text.substr(first, last - first + 1);
-        n.where = where(textStart + first);
+        n.where = where(textStart);
       }
     }
     return n;
@@ -102,13 +116,15 @@ std::optional<Node> readXml(const std::string& text, const std::string& fileName
     return std::nullopt;
   }
   const pugi::xml_node root = doc.document_element();
-  Converter converter{fileName, buffer.data(), lines};
+  Converter converter{fileName, buffer.data(), lines, diagnostics};
   if (std::strcmp(root.name(), "case") != 0) {
     diagnostics.error(converter.whereElement(root),
                       "the root element must be <case>, not <" + std::string(root.name()) + ">");
     return std::nullopt;
   }
-  Node tree = converter.convert(root);
+  const std::size_t before = diagnostics.size();
+  Node tree = converter.convert(root, 0);
+  if (diagnostics.size() != before) return std::nullopt;
   if (tree.isNull()) tree.kind = Node::Kind::Map;
   return tree;
 }

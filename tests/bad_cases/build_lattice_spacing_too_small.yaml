@@ -1,5 +1,5 @@
 # A build-time error: the lattice spacing (1.5 mm) is smaller than the particle diameter (2 mm).
-# expect: build_lattice_spacing_too_small.yaml:17:14: error: lattice spacing is smaller than the largest particle diameter (
+# expect: build_lattice_spacing_too_small.yaml:17:14: error: lattice spacing 0.0015 m is smaller than the largest particle diameter 0.002 m: the particles would overlap
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

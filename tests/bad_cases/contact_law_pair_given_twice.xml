@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The same species pair has two contact laws. -->
-<!-- expect: TODO -->
+<!-- expect: contact_law_pair_given_twice.xml:13:20: error: the contact law for (glass, glass) is given twice (first at line 12) -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

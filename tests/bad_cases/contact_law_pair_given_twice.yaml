@@ -1,5 +1,5 @@
 # The same species pair has two contact laws.
-# expect: TODO
+# expect: contact_law_pair_given_twice.yaml:13:14: error: the contact law for (glass, glass) is given twice (first at line 11)
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A duplicate key: 'end_time' is given both as an attribute and as a child element of <simulation>. -->
-<!-- expect: duplicate_attribute_and_element.xml:6:5: error: duplicate key 'end_time' in 'simulation' (first given at line 5) -->
+<!-- expect: duplicate_attribute_and_element.xml:6:5: error: duplicate key 'end_time' in 'simulation' (first given at 5:15) -->
 <case>
   <simulation end_time="0.01 s">
     <end_time>0.02 s</end_time>

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A duplicate key: the <domain> element is repeated inside <simulation>. -->
-<!-- expect: duplicate_element.xml:7:5: error: duplicate key 'domain' in 'simulation' (first given at line 6) -->
+<!-- expect: duplicate_element.xml:7:5: error: duplicate key 'domain' in 'simulation' (first given at 6:5) -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

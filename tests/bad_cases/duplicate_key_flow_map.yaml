@@ -1,5 +1,5 @@
 # A duplicate key inside a flow map: 'stiffness' twice in the normal slot.
-# expect: duplicate_key_flow_map.yaml:11:64: error: duplicate key 'stiffness' in normal_force 'linear_spring_dashpot' (first given at line 11
+# expect: duplicate_key_flow_map.yaml:11:64: error: duplicate key 'stiffness' in normal_force 'linear_spring_dashpot' (first given at 11:43)
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

@@ -1,3 +1,3 @@
 <?xml version="1.0"?>
-<!-- An XML case file with no root element at all. -->
-<!-- expect: empty_file.xml:3:22: error: XML syntax error: No document element found -->
+<!-- expect: empty_file.xml:3:74: error: XML syntax error: No document element found -->
+<!-- An XML case file with no root element at all, only this comment. -->

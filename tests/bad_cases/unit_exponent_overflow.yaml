@@ -1,5 +1,6 @@
 # A unit error: the exponent in 'kg/m^4294967299' overflows; it must be rejected, not wrapped round to kg/m^3.
-# expect: TODO
+# expect: unit_exponent_overflow.yaml:10:14: error: 'density' in 'species' item 1: 
+# expect: m^4294967299
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- An unknown key with a close match deep in the tree: 'mx' for 'max' in the region of a random_box insertion. -->
-<!-- expect: unknown_key_typo_nested.xml:17:9: error: unknown key 'mx' in 'region'; did you mean 'max'? -->
+<!-- expect: unknown_key_typo_nested.xml:17:9: error: unknown key 'mx' in 'region' of insertion 'random_box'; did you mean 'max'? -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

@@ -1,5 +1,5 @@
 # A wrong type: 'species' is a list of maps, here given a single map.
-# expect: wrong_type_list_for_section.yaml:8:3: error: 'species' must be a list, got a map
+# expect: wrong_type_list_for_section.yaml:7:1: error: 'species' must be a list, got a map
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

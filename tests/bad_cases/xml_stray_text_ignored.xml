@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!-- Text inside an element that also has attributes: it is neither a key nor a value and must not be silently dropped. -->
-<!-- expect: TODO -->
+<!-- expect: xml_stray_text_ignored.xml:10:24: error:  -->
+<!-- expect: '2500 kg/m^3' -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

@@ -1,6 +1,6 @@
 # A YAML file holding two documents: the second one (with the walls) must not be silently ignored.
-# expect: TODO
-# expect: TODO
+# expect: yaml_two_documents.yaml:16:1: error: 
+# expect: document
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

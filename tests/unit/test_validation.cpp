@@ -67,13 +67,13 @@ species:
   - {name: glass, density: 25 deg}
 )y");
   EXPECT_NE(e.find("t.yaml:2:13: 'end_time' in 'simulation' is out of range"), std::string::npos) << e;
-  EXPECT_NE(e.find("t.yaml:3:17: 'min' in 'domain' must have 3 components, got 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.yaml:3:17: 'min' in 'domain' of 'simulation' must have 3 components, got 2"), std::string::npos) << e;
   EXPECT_NE(e.find("the unit of '25 deg' is rad, but 'density' expects kg m^-3"), std::string::npos) << e;
 }
 
 TEST(Validation, MissingRequiredKeyNamesIt) {
   const std::string e = errorsOf("simulation:\n  domain: {min: [0, 0, 0], max: [1, 1, 1]}\n");
-  EXPECT_NE(e.find("t.yaml:2:3: missing required key 'end_time' in 'simulation'"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.yaml:1:1: missing required key 'end_time' in 'simulation'"), std::string::npos) << e;
 }
 
 TEST(Validation, UndefinedSpeciesIsReportedWithSuggestion) {
@@ -86,7 +86,7 @@ TEST(Validation, UndefinedSpeciesIsReportedWithSuggestion) {
 
 TEST(Validation, DuplicateKeyPointsAtBothPlaces) {
   const std::string e = errorsOf("simulation:\n  end_time: 1\n  end_time: 2\n");
-  EXPECT_NE(e.find("t.yaml:3:3: duplicate key 'end_time' in 'simulation' (first given at line 2)"), std::string::npos)
+  EXPECT_NE(e.find("t.yaml:3:3: duplicate key 'end_time' in 'simulation' (first given at 2:3)"), std::string::npos)
       << e;
 }
 
