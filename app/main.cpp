@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <mpi.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -67,10 +68,20 @@ int dispatch(int argc, char** argv) {
 
 }  // namespace
 
+// Started by mpirun (Open MPI, or another launcher speaking PMI/PMIx)? A plain `dpmapp` is one process and
+// does not initialise MPI: Open MPI's singleton start forks a daemon, which costs seconds on some machines
+// and buys nothing for one rank.
+bool startedByMpiLauncher() {
+  for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(variable)) return true;
+  return false;
+}
+
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  const bool mpi = startedByMpiLauncher();
+  if (mpi) MPI_Init(&argc, &argv);
   int ranks = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (mpi) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   int code;
   if (ranks > 1) {
     // The engine keeps owned and ghost particles apart already; the exchange between ranks is not built yet.
@@ -81,6 +92,6 @@ int main(int argc, char** argv) {
   } else {
     code = dispatch(argc, argv);
   }
-  MPI_Finalize();
+  if (mpi) MPI_Finalize();
   return code;
 }
