@@ -27,6 +27,11 @@ Spec speciesSpec() {
   Spec s("species", "a material, named so that particles, walls and contact laws can refer to it");
   s.defines("name", "species", "unique name of the species");
   s.real("density", Dimension::Density(), "particle density").in(Range::positive());
+  s.real("youngs_modulus", Dimension::Pressure(), "Young's modulus E (needed by elastic laws such as hertz, mindlin)")
+      .optional()
+      .in(Range::positive());
+  s.real("poisson_ratio", Dimension::none(), "Poisson's ratio").byDefault("0.3").in({-1.0, 0.5, true, true});
+  s.boolean("rigid", "infinitely stiff (for wall materials): drops out of the effective moduli").byDefault("false");
   return s;
 }
 
@@ -39,6 +44,9 @@ Spec contactLawSpec() {
   s.component("normal", "normal_force", "normal force slot");
   s.component("tangential", "tangential_force", "tangential force slot (leave out for frictionless contacts)")
       .optional();
+  s.component("rolling", "rolling_resistance", "rolling resistance slot (leave out for none)").optional();
+  s.component("torsion", "torsion_resistance", "torsion resistance slot (leave out for none)").optional();
+  s.component("adhesion", "adhesion", "adhesion slot (leave out for none)").optional();
   return s;
 }
 

@@ -1,26 +1,26 @@
 #pragma once
-// Contact history (the tangential spring) keyed by the stable ids of the two surfaces, so it follows
+// Contact history (the springs of ContactState) keyed by the stable ids of the two surfaces, so it follows
 // the contact through re-sorting, periodic wrapping and, later, rank migration. Entries not touched in
 // a step are dropped at the end of it: the contact has ended.
 #include <cstdint>
 #include <unordered_map>
 
-#include "core/vec.hpp"
+#include "contact/contact_kernel.hpp"
 
 namespace dpm {
 
 class ContactHistory {
  public:
-  // Pairs are stored under (smaller id, larger id), with the spring as seen from the smaller id.
+  // Pairs are stored under (smaller id, larger id), with the state as seen from the smaller id.
   static std::uint64_t pairKey(std::uint64_t a, std::uint64_t b) { return a < b ? (a << 32) | b : (b << 32) | a; }
   static std::uint64_t wallKey(std::uint64_t particle, std::size_t wall) {
     return (std::uint64_t{1} << 63) | (std::uint64_t(wall) << 40) | particle;
   }
 
-  Vec3& spring(std::uint64_t key, long step) {
+  ContactState& state(std::uint64_t key, long step) {
     auto& e = entries_[key];
     e.lastStep = step;
-    return e.spring;
+    return e.state;
   }
   void dropEnded(long step) {
     std::erase_if(entries_, [step](const auto& kv) { return kv.second.lastStep != step; });
@@ -29,7 +29,7 @@ class ContactHistory {
 
  private:
   struct Entry {
-    Vec3 spring = Vec3::Zero();
+    ContactState state;
     long lastStep = -1;
   };
   std::unordered_map<std::uint64_t, Entry> entries_;

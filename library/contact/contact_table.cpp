@@ -11,25 +11,38 @@ namespace dpm {
 namespace {
 
 std::string slotNames(const Params& entry) {
-  return entry.section("normal").type + (entry.has("tangential") ? " + " + entry.section("tangential").type : "");
+  std::string names = entry.section("normal").type;
+  for (const char* slot : {"tangential", "rolling", "torsion", "adhesion"})
+    if (entry.has(slot)) names += " + " + entry.section(slot).type;
+  return names;
 }
 
-PairLaw resolve(const Params& entry, BuildContext& context) {
+PairLaw resolve(const Params& entry, const Species& a, const Species& b, BuildContext& context) {
   PairLaw law;
-  Factory<NormalSlot>::make(entry.section("normal"), context)->configure(law);
-  if (entry.has("tangential")) Factory<TangentialSlot>::make(entry.section("tangential"), context)->configure(law);
+  Factory<NormalSlot>::make(entry.section("normal"), context)->configure(law, a, b);
+  if (entry.has("tangential")) Factory<TangentialSlot>::make(entry.section("tangential"), context)->configure(law, a, b);
+  if (entry.has("rolling")) Factory<RollingSlot>::make(entry.section("rolling"), context)->configure(law, a, b);
+  if (entry.has("torsion")) Factory<TorsionSlot>::make(entry.section("torsion"), context)->configure(law, a, b);
+  if (entry.has("adhesion")) Factory<AdhesionSlot>::make(entry.section("adhesion"), context)->configure(law, a, b);
   return law;
 }
 
 double harmonic(double a, double b) { return a + b > 0 ? 2 * a * b / (a + b) : 0; }
 
-PairLaw mix(const PairLaw& a, const PairLaw& b) {
-  PairLaw m;
-  m.normalStiffness = harmonic(a.normalStiffness, b.normalStiffness);
-  m.normalDamping = harmonic(a.normalDamping, b.normalDamping);
-  m.tangentialStiffness = harmonic(a.tangentialStiffness, b.tangentialStiffness);
-  m.friction = harmonic(a.friction, b.friction);
-  m.hasTangential = a.hasTangential && b.hasTangential;
+// Mixes two laws of the same slot types by the harmonic mean of every coefficient (springs in series);
+// nullopt when their slot types differ.
+std::optional<PairLaw> mix(const PairLaw& a, const PairLaw& b) {
+  if (a.normal != b.normal || a.tangential != b.tangential || a.rolling != b.rolling || a.torsion != b.torsion ||
+      a.adhesion != b.adhesion || a.perReducedMass != b.perReducedMass)
+    return std::nullopt;
+  PairLaw m = a;
+  for (double PairLaw::*field :
+       {&PairLaw::normalStiffness, &PairLaw::normalDamping, &PairLaw::effectiveModulus, &PairLaw::tsujiAlpha,
+        &PairLaw::designSpeed, &PairLaw::tangentialStiffness, &PairLaw::effectiveShearModulus, &PairLaw::friction,
+        &PairLaw::rollingStiffness, &PairLaw::rollingDamping, &PairLaw::rollingFriction,
+        &PairLaw::rollingRegularisation, &PairLaw::torsionStiffness, &PairLaw::torsionDamping,
+        &PairLaw::torsionFriction, &PairLaw::adhesionStiffness, &PairLaw::adhesionForce})
+    m.*field = harmonic(a.*field, b.*field);
   return m;
 }
 
@@ -39,10 +52,10 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
                                  const std::vector<std::pair<int, int>>& needed, BuildContext& context,
                                  std::vector<std::string>& notes) {
   Diagnostics errors;
-  std::map<std::pair<int, int>, PairLaw> listed;
+  std::map<std::pair<int, int>, const Params*> listed;
   std::map<std::pair<int, int>, SourceLocation> listedAt;
   std::map<std::pair<int, int>, std::string> listedSlots;
-  std::optional<PairLaw> fallback;
+  const Params* fallback = nullptr;
   std::string fallbackSlots;
   SourceLocation fallbackAt;
   for (const auto& entry : laws) {
@@ -52,7 +65,7 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
                                       std::to_string(fallbackAt.line));
         continue;
       }
-      fallback = resolve(entry, context);
+      fallback = &entry;
       fallbackSlots = slotNames(entry);
       fallbackAt = entry.where;
       continue;
@@ -66,7 +79,7 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
                                                  std::to_string(listedAt[{a, b}].line) + ")");
       continue;
     }
-    listed[{a, b}] = resolve(entry, context);
+    listed[{a, b}] = &entry;
     listedSlots[{a, b}] = slotNames(entry);
     listedAt[{a, b}] = entry.whereOf("species");
   }
@@ -76,28 +89,41 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
   table.laws_.assign(static_cast<std::size_t>(table.n_ * table.n_), PairLaw{});
   for (auto [a, b] : needed) {
     if (a > b) std::swap(a, b);
-    PairLaw law;
     const std::string pair = "contact " + species[a].name + "-" + species[b].name + ": ";
-    if (const auto it = listed.find({a, b}); it != listed.end()) {
-      law = it->second;
-      notes.push_back(pair + listedSlots[{a, b}]);
-    } else if (fallback) {
-      law = *fallback;
-      notes.push_back(pair + fallbackSlots + " (the default law)");
-    } else if (listed.count({a, a}) && listed.count({b, b})) {
-      law = mix(listed[{a, a}], listed[{b, b}]);
-      notes.push_back(pair + "harmonic mean of the " + species[a].name + "-" + species[a].name + " and " +
-                      species[b].name + "-" + species[b].name + " laws");
-    } else {
-      const SourceLocation at = laws.empty() ? species[a].where : laws.front().where;
-      errors.error(at, "no contact law for species (" + species[a].name + ", " + species[b].name +
-                           "), which can touch; list it in 'contact_laws', give a law without 'species' as "
-                           "the default, or give laws for (" + species[a].name + ", " + species[a].name +
-                           ") and (" + species[b].name + ", " + species[b].name + ") to mix");
-      continue;
+    try {
+      PairLaw law;
+      if (const auto it = listed.find({a, b}); it != listed.end()) {
+        law = resolve(*it->second, species[a], species[b], context);
+        notes.push_back(pair + listedSlots[{a, b}]);
+      } else if (fallback) {
+        law = resolve(*fallback, species[a], species[b], context);
+        notes.push_back(pair + fallbackSlots + " (the default law)");
+      } else if (listed.count({a, a}) && listed.count({b, b})) {
+        const auto mixed = mix(resolve(*listed[{a, a}], species[a], species[a], context),
+                               resolve(*listed[{b, b}], species[b], species[b], context));
+        if (!mixed) {
+          errors.error(listed[{b, b}]->where, "cannot mix the laws of (" + species[a].name + ", " + species[a].name +
+                                                  ") and (" + species[b].name + ", " + species[b].name +
+                                                  ") for the unlisted pair: their slot types differ; list (" +
+                                                  species[a].name + ", " + species[b].name + ") explicitly");
+          continue;
+        }
+        law = *mixed;
+        notes.push_back(pair + "harmonic mean of the " + species[a].name + "-" + species[a].name + " and " +
+                        species[b].name + "-" + species[b].name + " laws");
+      } else {
+        const SourceLocation at = laws.empty() ? species[a].where : laws.front().where;
+        errors.error(at, "no contact law for species (" + species[a].name + ", " + species[b].name +
+                             "), which can touch; list it in 'contact_laws', give a law without 'species' as "
+                             "the default, or give laws for (" + species[a].name + ", " + species[a].name +
+                             ") and (" + species[b].name + ", " + species[b].name + ") to mix");
+        continue;
+      }
+      table.laws_[static_cast<std::size_t>(a * table.n_ + b)] = law;
+      table.laws_[static_cast<std::size_t>(b * table.n_ + a)] = law;
+    } catch (const CaseError& e) {
+      for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
     }
-    table.laws_[static_cast<std::size_t>(a * table.n_ + b)] = law;
-    table.laws_[static_cast<std::size_t>(b * table.n_ + a)] = law;
   }
   if (!errors.empty()) throw CaseError(errors);
   return table;

@@ -55,7 +55,9 @@ RunPlan buildRun(const LoadedCase& loaded) {
   throwIfAny(errors);
 
   SpeciesTable species;
-  for (const auto& s : root.list("species")) species.add({s.string("name"), s.real("density"), s.where});
+  for (const auto& s : root.list("species"))
+    species.add({s.string("name"), s.real("density"), s.has("youngs_modulus") ? s.real("youngs_modulus") : 0,
+                 s.real("poisson_ratio"), s.boolean("rigid"), s.where});
 
   std::mt19937_64 rng(static_cast<std::uint64_t>(sim.integer("seed")));
   BuildContext context(species, settings.domain, settings.endTime, rng);

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "contact/linear_contact.hpp"
+#include "contact/contact_kernel.hpp"
 #include "core/diagnostics.hpp"
 
 namespace dpm {
@@ -12,7 +12,12 @@ Simulation::Simulation(SimulationSettings settings, SpeciesTable species, Contac
                        std::vector<std::unique_ptr<Wall>> walls, ParticleStore particles)
     : settings_(std::move(settings)), species_(std::move(species)), laws_(std::move(laws)),
       walls_(std::move(walls)), particles_(std::move(particles)) {
-  for (std::size_t i = 0; i < particles_.owned(); ++i) range_ = std::max(range_, 2 * particles_.radius[i]);
+  // The largest centre distance at which two particles interact: two of the largest, plus adhesion reach.
+  double largest = 0, reach = 0;
+  for (std::size_t i = 0; i < particles_.owned(); ++i) largest = std::max(largest, particles_.radius[i]);
+  for (int a = 0; a < laws_.speciesCount(); ++a)
+    for (int b = 0; b < laws_.speciesCount(); ++b) reach = std::max(reach, laws_(a, b).interactionDistance());
+  range_ = 2 * largest + reach;
   wrapPeriodic();
   makeGhosts();
   computeForces();  // forces at t = 0, needed by the first half kick
@@ -104,34 +109,42 @@ void Simulation::computeForces() {
 
 void Simulation::pairForce(std::size_t i, std::size_t j, std::size_t reactionTo) {
   auto& p = particles_;
+  const PairLaw& law = laws_(p.species[i], p.species[j]);
   const Vec3 d = p.position[j] - p.position[i];
   const double sum = p.radius[i] + p.radius[j];
+  const double reach = sum + law.interactionDistance();
   const double distanceSquared = d.squaredNorm();
-  if (distanceSquared >= sum * sum) return;
+  if (distanceSquared >= reach * reach) return;
   const double distance = std::sqrt(distanceSquared);
   if (distance == 0) {
     std::ostringstream m;
     m << "particles " << p.id[i] << " and " << p.id[j] << " are at the same position at t = " << time_;
     throw RunError(m.str());
   }
-  const Vec3 n = d / distance;
-  const double overlap = sum - distance;
-  const double ai = p.radius[i] - 0.5 * overlap, aj = p.radius[j] - 0.5 * overlap;
-  const Vec3 relativeVelocity =
-      p.velocity[i] - p.velocity[j] + (ai * p.angularVelocity[i] + aj * p.angularVelocity[j]).cross(n);
-  // The history is stored as seen from the smaller id.
+  ContactGeometry c;
+  c.normal = d / distance;
+  c.overlap = sum - distance;
+  const double halfOverlap = 0.5 * std::max(c.overlap, 0.0);
+  c.leverI = p.radius[i] - halfOverlap;
+  c.leverJ = p.radius[j] - halfOverlap;
+  c.relativeAngularVelocity = p.angularVelocity[i] - p.angularVelocity[j];
+  c.relativeVelocity = p.velocity[i] - p.velocity[j] +
+                       (c.leverI * p.angularVelocity[i] + c.leverJ * p.angularVelocity[j]).cross(c.normal);
+  const double mi = p.mass(i), mj = p.mass(j);
+  c.reducedMass = mi * mj / (mi + mj);
+  c.reducedRadius = p.radius[i] * p.radius[j] / sum;
+  // The state is stored as seen from the smaller id; seen from the other body only the sliding spring
+  // changes sign (the rolling and twist measures are symmetric in i and j).
   const bool flip = p.id[i] > p.id[j];
-  Vec3& stored = history_.spring(ContactHistory::pairKey(p.id[i], p.id[j]), step_);
-  Vec3 spring = flip ? Vec3(-stored) : stored;
-  const ContactResult r = linearContact(laws_(p.species[i], p.species[j]), n, overlap, relativeVelocity, spring,
-                                        settings_.timeStep);
-  stored = flip ? Vec3(-spring) : spring;
-  const Vec3 nxFt = n.cross(r.tangentialForce);
+  ContactState& stored = history_.state(ContactHistory::pairKey(p.id[i], p.id[j]), step_);
+  if (flip) stored.sliding = -stored.sliding;
+  const ContactResult r = computeContact(law, c, stored, settings_.timeStep);
+  if (flip) stored.sliding = -stored.sliding;
   p.force[i] += r.force;
-  p.torque[i] += ai * nxFt;
+  p.torque[i] += r.torqueI;
   if (reactionTo != SIZE_MAX) {
     p.force[reactionTo] -= r.force;
-    p.torque[reactionTo] += aj * nxFt;
+    p.torque[reactionTo] += r.torqueJ;
   }
 }
 
@@ -140,19 +153,24 @@ void Simulation::wallForces() {
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Wall& wall = *walls_[w];
     for (std::size_t i = 0; i < p.owned(); ++i) {
+      const PairLaw& law = laws_(p.species[i], wall.species());
       double d;
       Vec3 wallNormal;
-      if (!wall.distance(p.position[i], p.radius[i], d, wallNormal)) continue;
-      const Vec3 n = -wallNormal;  // from the particle towards the wall
-      const double overlap = p.radius[i] - d;
-      const double ai = p.radius[i] - 0.5 * overlap;
-      const Vec3 contactPoint = p.position[i] + ai * n;
-      const Vec3 relativeVelocity = p.velocity[i] - wall.velocityAt(contactPoint) + ai * p.angularVelocity[i].cross(n);
-      Vec3& spring = history_.spring(ContactHistory::wallKey(p.id[i], w), step_);
-      const ContactResult r =
-          linearContact(laws_(p.species[i], wall.species()), n, overlap, relativeVelocity, spring, settings_.timeStep);
+      if (!wall.distance(p.position[i], p.radius[i] + law.interactionDistance(), d, wallNormal)) continue;
+      ContactGeometry c;
+      c.normal = -wallNormal;  // from the particle towards the wall
+      c.overlap = p.radius[i] - d;
+      c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
+      c.leverJ = 0;
+      const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;
+      c.relativeAngularVelocity = p.angularVelocity[i];
+      c.relativeVelocity = p.velocity[i] - wall.velocityAt(contactPoint) + c.leverI * p.angularVelocity[i].cross(c.normal);
+      c.reducedMass = p.mass(i);
+      c.reducedRadius = p.radius[i];
+      ContactState& state = history_.state(ContactHistory::wallKey(p.id[i], w), step_);
+      const ContactResult r = computeContact(law, c, state, settings_.timeStep);
       p.force[i] += r.force;
-      p.torque[i] += ai * n.cross(r.tangentialForce);
+      p.torque[i] += r.torqueI;
       wall.force -= r.force;
       wall.torque -= contactPoint.cross(r.force);
     }

@@ -7,22 +7,28 @@ namespace dpm {
 
 SafeStep safeTimeStep(const ParticleStore& particles, const ContactTable& laws,
                       const std::vector<std::unique_ptr<Wall>>& walls, const SpeciesTable& species) {
-  std::map<int, double> lightest;  // per species
+  // The smallest particle of each species has the shortest contacts (t_c grows with size for both laws).
+  struct Smallest {
+    double mass, radius;
+  };
+  std::map<int, Smallest> smallest;
   for (std::size_t i = 0; i < particles.owned(); ++i) {
-    const double m = particles.mass(i);
-    auto [it, inserted] = lightest.emplace(particles.species[i], m);
-    if (!inserted) it->second = std::min(it->second, m);
+    const Smallest candidate{particles.mass(i), particles.radius[i]};
+    auto [it, inserted] = smallest.emplace(particles.species[i], candidate);
+    if (!inserted && candidate.radius < it->second.radius) it->second = candidate;
   }
   SafeStep safe{std::numeric_limits<double>::infinity(), ""};
-  auto consider = [&](const PairLaw& law, double reducedMass, const std::string& pair) {
-    if (law.normalStiffness <= 0) return;
-    const double tc = law.contactDuration(reducedMass);
+  auto consider = [&](const PairLaw& law, double reducedMass, double reducedRadius, const std::string& pair) {
+    if (law.normal == NormalModel::LinearSpringDashpot && law.normalStiffness <= 0) return;
+    const double tc = law.contactDuration(reducedMass, reducedRadius);
     if (tc < safe.contactDuration) safe = {tc, pair};
   };
-  for (const auto& [a, ma] : lightest) {
-    for (const auto& [b, mb] : lightest)
-      if (a <= b) consider(laws(a, b), ma * mb / (ma + mb), species[a].name + "-" + species[b].name);
-    for (const auto& w : walls) consider(laws(a, w->species()), ma, species[a].name + "-wall");
+  for (const auto& [a, sa] : smallest) {
+    for (const auto& [b, sb] : smallest)
+      if (a <= b)
+        consider(laws(a, b), sa.mass * sb.mass / (sa.mass + sb.mass), sa.radius * sb.radius / (sa.radius + sb.radius),
+                 species[a].name + "-" + species[b].name);
+    for (const auto& w : walls) consider(laws(a, w->species()), sa.mass, sa.radius, species[a].name + "-wall");
   }
   if (safe.pair.empty()) safe.contactDuration = 0;
   return safe;

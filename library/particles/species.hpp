@@ -9,8 +9,17 @@ namespace dpm {
 
 struct Species {
   std::string name;
-  double density = 0;  // kg/m^3
+  double density = 0;        // kg/m^3
+  double youngsModulus = 0;  // Pa; 0 when not given (only elastic laws such as Hertz need it)
+  double poissonRatio = 0.3;
+  bool rigid = false;        // infinitely stiff (a wall material): drops out of E* and G*
   SourceLocation where;
+
+  // The terms of 1/E* and 1/G* that this material contributes (0 when rigid).
+  double complianceTerm() const { return rigid ? 0 : (1 - poissonRatio * poissonRatio) / youngsModulus; }
+  double shearComplianceTerm() const {
+    return rigid ? 0 : (2 - poissonRatio) * 2 * (1 + poissonRatio) / youngsModulus;  // (2 - nu) / G
+  }
 };
 
 class SpeciesTable {

@@ -14,6 +14,7 @@ namespace dpm {
 void registerBuiltinComponents(Catalog& catalog) {
   registerNormalSlots(catalog);
   registerTangentialSlots(catalog);
+  registerResistanceSlots(catalog);
   registerWalls(catalog);
   registerBoundaries(catalog);
   registerSizeDistributions(catalog);

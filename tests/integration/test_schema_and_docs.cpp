@@ -23,11 +23,11 @@ std::string readFile(const std::filesystem::path& p) {
 
 TEST(CommittedFiles, SchemaIsUpToDate) {
   const std::string generated = caseSchema(caseSpec(), catalog()).dump(2) + "\n";
-  EXPECT_EQ(readFile(test::sourceDir() / "schema/case.schema.json"), generated)
+  EXPECT_TRUE(readFile(test::sourceDir() / "schema/case.schema.json") == generated)
       << "schema/case.schema.json is stale: run  build/app/dpmapp schema > schema/case.schema.json";
 }
 
 TEST(CommittedFiles, CaseReferenceIsUpToDate) {
-  EXPECT_EQ(readFile(test::sourceDir() / "docs/case-reference.md"), caseReferenceMarkdown(caseSpec(), catalog()))
+  EXPECT_TRUE(readFile(test::sourceDir() / "docs/case-reference.md") == caseReferenceMarkdown(caseSpec(), catalog()))
       << "docs/case-reference.md is stale: run  build/app/dpmapp doc --markdown > docs/case-reference.md";
 }

@@ -41,7 +41,7 @@ TEST(Validation, ValidCaseConvertsUnitsAndFillsDefaults) {
   const Params& wall = p.list("walls")[0];
   EXPECT_EQ(wall.type, "plane");
   EXPECT_NEAR(wall.vectorFunction("velocity")(0.25).z(), 0.1, 1e-15);
-  EXPECT_DOUBLE_EQ(p.list("contact_laws")[0].section("normal").real("damping"), 0);  // default
+  EXPECT_FALSE(p.list("contact_laws")[0].section("normal").has("damping"));  // optional, no default
 }
 
 TEST(Validation, UnknownKeySuggestsTheClosestOne) {
