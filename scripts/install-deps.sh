@@ -19,8 +19,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-# Python tools used only by tests: an independent JSON Schema validator and VTK's Python reader stay optional.
-if [ ! -x .venv/bin/check-jsonschema ]; then
+# Python tools for tests and validation: an independent JSON Schema validator, YAML for case variants,
+# numpy and matplotlib for the validation checks and their figures.
+python_tools=(check-jsonschema pyyaml numpy matplotlib)
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import yaml, numpy, matplotlib" 2>/dev/null \
+    || [ ! -x .venv/bin/check-jsonschema ]; then
   python3 -m venv .venv
-  .venv/bin/pip install -q check-jsonschema
+  .venv/bin/pip install -q "${python_tools[@]}"
 fi

@@ -70,7 +70,9 @@ inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c
     } else {
       const double root = std::sqrt(c.reducedRadius * c.overlap);
       const double kn = 2 * law.effectiveModulus * root;  // dF/d(overlap)
-      fn = (2.0 / 3.0) * kn * c.overlap + law.tsujiAlpha * std::sqrt(c.reducedMass * kn) * overlapRate;
+      // Tsuji's fit alpha(e) belongs to eta = alpha sqrt(m* K sqrt(overlap)) with K = (8/3) E* sqrt(R*), i.e.
+      // (4/3) kn; with kn itself the measured restitution comes out 0.05 too high (validation/hertz_chung_ooi).
+      fn = (2.0 / 3.0) * kn * c.overlap + law.tsujiAlpha * std::sqrt(4.0 / 3.0 * c.reducedMass * kn) * overlapRate;
     }
     if (law.tangential == TangentialModel::LinearCoulomb) kTangent = law.tangentialStiffness;
     if (law.tangential == TangentialModel::Mindlin)

@@ -42,6 +42,7 @@ struct LinearSpringDashpot final : NormalSlot {
 
 // Tsuji et al. (1992): damping coefficient alpha(e) of eta_n = alpha sqrt(m* kn), kn = 2 E* sqrt(R* d).
 double tsujiAlpha(double e) {
+  if (e >= 1) return 0;  // elastic: the fit leaves a residual 3e-4 at e = 1
   const double c[] = {1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218};
   double a = 0, power = 1;
   for (double coefficient : c) {

@@ -20,7 +20,7 @@ struct PairLaw {
   double normalStiffness = 0;  // kn [N/m], or kn/m* [1/s^2] when perReducedMass
   double normalDamping = 0;    // gn [kg/s], or gn/m* [1/s] when perReducedMass
   bool perReducedMass = false;
-  // Hertz: F = (4/3) E* sqrt(R*) d^(3/2) + Tsuji damping alpha(e) sqrt(m* kn(d)) d', kn(d) = 2 E* sqrt(R* d).
+  // Hertz: F = (4/3) E* sqrt(R*) d^(3/2) + Tsuji damping alpha(e) sqrt((4/3) m* kn(d)) d', kn(d) = 2 E* sqrt(R* d).
   double effectiveModulus = 0;  // E* [Pa]
   double tsujiAlpha = 0;        // alpha(e)
   double designSpeed = 1;       // impact speed that sets the default time step [m/s]

@@ -19,6 +19,7 @@ class Output {
   virtual std::vector<std::filesystem::path> close(const Simulation& simulation) = 0;
 };
 
-void registerOutputs(Catalog& catalog);
+void registerOutputs(Catalog& catalog);     // vtk
+void registerCsvOutputs(Catalog& catalog);  // particle_trace, energy_series
 
 }  // namespace dpm

@@ -20,6 +20,7 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerSizeDistributions(catalog);
   registerInserters(catalog);
   registerOutputs(catalog);
+  registerCsvOutputs(catalog);
   registerStages(catalog);
 }
 

@@ -106,7 +106,7 @@ TEST(ContactKernel, HertzElasticForceAndDamping) {
   EXPECT_NEAR(computeContact(law, c, state, 1e-6).normalForce, elastic, 1e-12 * elastic);
   c.relativeVelocity = Vec3(0, 0, 0.3);
   const double kn = 2 * 1e9 * std::sqrt(0.25e-3 * 1e-6);
-  EXPECT_NEAR(computeContact(law, c, state, 1e-6).normalForce, elastic + 0.5 * std::sqrt(1e-6 * kn) * 0.3, 1e-9);
+  EXPECT_NEAR(computeContact(law, c, state, 1e-6).normalForce, elastic + 0.5 * std::sqrt(4.0 / 3.0 * 1e-6 * kn) * 0.3, 1e-9);
 }
 
 TEST(ContactKernel, HertzContactDurationFormula) {
