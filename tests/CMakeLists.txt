@@ -34,3 +34,11 @@ add_test(NAME mpirun_one_rank
 set_tests_properties(mpirun_one_rank PROPERTIES LABELS "cli" TIMEOUT 120
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
                      PASS_REGULAR_EXPRESSION "done: 50 steps, 8000 particles")
+
+# The fast tier of the validation suite (validation/run_validation.py): analytic and published references.
+# Figures and the summary go to the build folder; `validation/results/` holds the committed copy.
+add_test(NAME validation_fast
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/validation/run_validation.py
+                 $<TARGET_FILE:dpmapp> --tier fast --results ${CMAKE_BINARY_DIR}/validation_results
+                 --workdir ${CMAKE_BINARY_DIR}/validation_work)
+set_tests_properties(validation_fast PROPERTIES LABELS "validation" TIMEOUT 1200)
