@@ -61,7 +61,7 @@ int runCommand(const RunArguments& args) {
   } catch (const RunError& e) {
     fmt::print(stderr, "error: the run failed: {}\n", e.what());
     return kRunFailed;
-  } catch (const fs::filesystem_error& e) {
+  } catch (const std::exception& e) {  // file system and anything unforeseen: a message, never a crash
     fmt::print(stderr, "error: {}\n", e.what());
     return kRunFailed;
   }
@@ -77,6 +77,9 @@ int checkCommand(const std::vector<std::string>& cases) {
       for (const auto& note : plan.notes) fmt::print("  {}\n", note);
     } catch (const CaseError& e) {
       worst = reportCaseError(e);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "{}: error: {}\n", path, e.what());
+      worst = kInvalidCase;
     }
   }
   return worst;

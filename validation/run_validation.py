@@ -52,6 +52,8 @@ def main():
         print(f"== {path.stem}: {module.TITLE} ({elapsed:.1f} s)")
         lines.append(f"\n## {path.stem}: {module.TITLE}\n\n![{path.stem}]({path.stem}.png)\n\n"
                      "| quantity | dpmapp | reference | tolerance | | source |\n|---|---|---|---|---|---|")
+        if getattr(ctx, "markdown", None):
+            lines.append(ctx.markdown + "\n\n| quantity | dpmapp | reference | tolerance | | source |\n|---|---|---|---|---|---|")
         for quantity, measured, expected, tol, passed, source in ctx.results:
             mark = "PASS" if passed else "FAIL"
             failures += not passed

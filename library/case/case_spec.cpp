@@ -8,7 +8,8 @@ Spec simulationSpec() {
   s.string("name", "name of the run (default: the case file's name without extension)").optional();
   s.real("end_time", Dimension::Time(), "simulated time at which the run ends").in(Range::positive());
   s.real("time_step", Dimension::Time(),
-         "integration time step (default: 1/50 of the shortest contact duration in the case)")
+         "integration time step (default: 1/50 of the shortest contact duration in the case, finer where a "
+         "strongly damped linear contact needs it)")
       .optional()
       .in(Range::positive());
   s.boolean("allow_unsafe_time_step",
@@ -19,6 +20,10 @@ Spec simulationSpec() {
   box.vector("max", Dimension::Length(), "upper corner");
   s.section("domain", std::move(box), "the simulation domain; periodic boundaries act on its faces");
   s.vector("gravity", Dimension::Acceleration(), "gravitational acceleration").byDefault("0 0 0");
+  s.real("max_overlap", Dimension::none(),
+         "an overlap above this fraction of the smaller radius stops the run (the contact is too soft)")
+      .byDefault("0.5")
+      .in(Range{0.0, 1.0, true, false});
   s.integer("seed", "seed of the random number generator (same seed, same run)").byDefault("1").in(Range::atLeast(0));
   return s;
 }

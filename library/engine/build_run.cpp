@@ -48,6 +48,7 @@ RunPlan buildRun(const LoadedCase& loaded) {
   SimulationSettings settings;
   settings.endTime = sim.real("end_time");
   settings.gravity = sim.vector("gravity");
+  settings.maxOverlapFraction = sim.real("max_overlap");
   const Params& domain = sim.section("domain");
   settings.domain = {domain.vector("min"), domain.vector("max")};
   if ((settings.domain.max.array() <= settings.domain.min.array()).any())
@@ -124,9 +125,12 @@ RunPlan buildRun(const LoadedCase& loaded) {
     plan.notes.push_back("time step " + formatNumber(settings.timeStep) + " s (given)" +
                          (safe.contactDuration > 0 ? ", t_c/" + formatNumber(safe.contactDuration / settings.timeStep) : ""));
   } else if (safe.contactDuration > 0) {
-    settings.timeStep = safe.contactDuration / kDefaultStepFraction;
-    plan.notes.push_back("time step " + formatNumber(settings.timeStep) + " s = t_c/" + formatNumber(kDefaultStepFraction) +
-                         " (t_c = " + formatNumber(safe.contactDuration) + " s, " + safe.pair + ")");
+    settings.timeStep = safe.defaultStep();
+    plan.notes.push_back("time step " + formatNumber(settings.timeStep) + " s = t_c/" +
+                         formatNumber(safe.contactDuration / settings.timeStep) + " (t_c = " +
+                         formatNumber(safe.contactDuration) + " s, " + safe.pair +
+                         (settings.timeStep < safe.contactDuration / kDefaultStepFraction ? "; finer to resolve the damping"
+                                                                                          : "") + ")");
   } else {
     errors.error(sim.where, "cannot derive a time step: no particles can touch anything; give 'time_step'");
     settings.timeStep = settings.endTime;  // only to build the scene for the remaining checks

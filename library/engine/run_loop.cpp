@@ -8,6 +8,7 @@ namespace dpm {
 
 RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const RunOptions& options) {
   Simulation& sim = *plan.simulation;
+  sim.ensureForces();
   for (auto& out : plan.outputs) out->open(folder);
   const auto start = std::chrono::steady_clock::now();
   Progress progress(options.progress, sim.settings().endTime);

@@ -20,10 +20,17 @@ Simulation::Simulation(SimulationSettings settings, SpeciesTable species, Contac
   range_ = 2 * largest + reach;
   wrapPeriodic();
   makeGhosts();
+  cells_.build(particles_.position, range_);  // for largestOverlap() before the first forces
+}
+
+void Simulation::ensureForces() {
+  if (forcesReady_) return;
   computeForces();  // forces at t = 0, needed by the first half kick
+  forcesReady_ = true;
 }
 
 void Simulation::step() {
+  ensureForces();
   const double dt = settings_.timeStep;
   kick(0.5 * dt);
   for (std::size_t i = 0; i < particles_.owned(); ++i) particles_.position[i] += dt * particles_.velocity[i];
@@ -124,6 +131,8 @@ void Simulation::pairForce(std::size_t i, std::size_t j, std::size_t reactionTo)
   ContactGeometry c;
   c.normal = d / distance;
   c.overlap = sum - distance;
+  if (c.overlap > settings_.maxOverlapFraction * std::min(p.radius[i], p.radius[j]))
+    tooDeep(p.id[i], "particle " + std::to_string(p.id[j]), c.overlap, std::min(p.radius[i], p.radius[j]));
   const double halfOverlap = 0.5 * std::max(c.overlap, 0.0);
   c.leverI = p.radius[i] - halfOverlap;
   c.leverJ = p.radius[j] - halfOverlap;
@@ -160,6 +169,8 @@ void Simulation::wallForces() {
       ContactGeometry c;
       c.normal = -wallNormal;  // from the particle towards the wall
       c.overlap = p.radius[i] - d;
+      if (c.overlap > settings_.maxOverlapFraction * p.radius[i])
+        tooDeep(p.id[i], "wall " + std::to_string(w + 1), c.overlap, p.radius[i]);
       c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
       c.leverJ = 0;
       const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;
@@ -175,6 +186,15 @@ void Simulation::wallForces() {
       wall.torque -= contactPoint.cross(r.force);
     }
   }
+}
+
+void Simulation::tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const {
+  std::ostringstream m;
+  m << "particle " << a << " and " << other << " overlap by " << overlap << " m (" << 100 * overlap / radius
+    << "% of the radius, above the limit of " << 100 * settings_.maxOverlapFraction << "%) at t = " << time_
+    << " (step " << step_ << "): the contact is too soft for this impact; raise the stiffness (or the Hertz "
+    << "'design_speed'), or lower the speeds";
+  throw RunError(m.str());
 }
 
 double Simulation::translationalEnergy() const {

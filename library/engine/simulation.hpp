@@ -24,6 +24,9 @@ struct SimulationSettings {
   Vec3 gravity = Vec3::Zero();
   Box domain;
   Topology topology;
+  // An overlap beyond this fraction of the smaller radius stops the run: the contact is far too soft
+  // for the impact (particles would pass through each other), and the results would be silently wrong.
+  double maxOverlapFraction = 0.5;
 };
 
 class Simulation {
@@ -32,6 +35,10 @@ class Simulation {
              std::vector<std::unique_ptr<Wall>> walls, ParticleStore particles);
 
   void step();  // advances by one time step
+  // Computes the forces of the current state if that has not happened yet (before the first step, and
+  // before anything reads the forces of the initial state). Separate from the constructor so that a
+  // scene can be checked (overlaps) before any force is computed.
+  void ensureForces();
 
   double time() const { return time_; }
   long steps() const { return step_; }
@@ -62,6 +69,7 @@ class Simulation {
   void computeForces();
   void kick(double dt);
   void pairForce(std::size_t i, std::size_t j, std::size_t reactionTo);
+  [[noreturn]] void tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const;
   void wallForces();
 
   SimulationSettings settings_;
@@ -74,6 +82,7 @@ class Simulation {
   double range_ = 0;  // largest centre distance at which two particles touch
   double time_ = 0;
   long step_ = 0;
+  bool forcesReady_ = false;
 };
 
 }  // namespace dpm

@@ -17,11 +17,18 @@ SafeStep safeTimeStep(const ParticleStore& particles, const ContactTable& laws,
     auto [it, inserted] = smallest.emplace(particles.species[i], candidate);
     if (!inserted && candidate.radius < it->second.radius) it->second = candidate;
   }
-  SafeStep safe{std::numeric_limits<double>::infinity(), ""};
+  SafeStep safe{std::numeric_limits<double>::infinity(), "", 0};
   auto consider = [&](const PairLaw& law, double reducedMass, double reducedRadius, const std::string& pair) {
     if (law.normal == NormalModel::LinearSpringDashpot && law.normalStiffness <= 0) return;
     const double tc = law.contactDuration(reducedMass, reducedRadius);
-    if (tc < safe.contactDuration) safe = {tc, pair};
+    if (tc < safe.contactDuration) {
+      safe.contactDuration = tc;
+      safe.pair = pair;
+    }
+    if (law.normal == NormalModel::LinearSpringDashpot) {
+      const double damping = law.perReducedMass ? law.normalDamping * reducedMass : law.normalDamping;
+      safe.dampingRate = std::max(safe.dampingRate, damping / (2 * reducedMass));
+    }
   };
   for (const auto& [a, sa] : smallest) {
     for (const auto& [b, sb] : smallest)

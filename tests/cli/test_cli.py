@@ -117,7 +117,8 @@ walls:
 """)
         run = dpmapp("run", case, "-o", self.tmp / "blow")
         self.assertEqual(run.returncode, 1, run.stdout + run.stderr)
-        self.assertIn("particle 0 has a non-finite state", run.stderr)
+        # Stopped by the overlap guard or, failing that, by the finite-state check; either names particle 0.
+        self.assertRegex(run.stderr, r"particle 0 (has a non-finite state|and wall \d overlap by)")
 
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0], "-v"])
