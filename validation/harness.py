@@ -43,6 +43,11 @@ def read_csv(path):
     return {key: [float(r[key]) for r in rows] for key in rows[0]} if rows else {}
 
 
+def read_csv_json(path):
+    import json
+    return json.loads(pathlib.Path(path).read_text())
+
+
 def split_by_id(trace):
     """{id: columns} from a particle_trace table."""
     ids = sorted(set(int(i) for i in trace["id"]))
