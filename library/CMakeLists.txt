@@ -6,4 +6,4 @@ target_compile_options(dpm PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(dpm
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp pugixml::pugixml muparser::muparser
-          VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+          VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry)

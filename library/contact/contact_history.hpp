@@ -13,8 +13,10 @@ class ContactHistory {
  public:
   // Pairs are stored under (smaller id, larger id), with the state as seen from the smaller id.
   static std::uint64_t pairKey(std::uint64_t a, std::uint64_t b) { return a < b ? (a << 32) | b : (b << 32) | a; }
-  static std::uint64_t wallKey(std::uint64_t particle, std::size_t wall) {
-    return (std::uint64_t{1} << 63) | (std::uint64_t(wall) << 40) | particle;
+  // Walls: bit 63 set, 11 bits of wall index, 20 bits of wall feature (mesh triangle), 32 bits of particle id.
+  static std::uint64_t wallKey(std::uint64_t particle, std::size_t wall, std::uint32_t feature) {
+    return (std::uint64_t{1} << 63) | (std::uint64_t(wall & 0x7FF) << 52) | (std::uint64_t(feature & 0xFFFFF) << 32) |
+           (particle & 0xFFFFFFFF);
   }
 
   ContactState& state(std::uint64_t key, long step) {

@@ -1,5 +1,6 @@
 #pragma once
 // What a component's factory may read while the simulation is being built.
+#include <filesystem>
 #include <random>
 
 #include "boundaries/boundary.hpp"
@@ -11,8 +12,9 @@ namespace dpm {
 
 class BuildContext {
  public:
-  BuildContext(const SpeciesTable& species, const Box& domain, double endTime, std::mt19937_64& rng)
-      : species(species), domain(domain), endTime(endTime), rng(rng) {}
+  BuildContext(const SpeciesTable& species, const Box& domain, double endTime, std::mt19937_64& rng,
+               std::filesystem::path caseFolder)
+      : species(species), domain(domain), endTime(endTime), rng(rng), caseFolder(std::move(caseFolder)) {}
 
   int speciesIndex(const Params& p, const std::string& key) const { return species.index(p.string(key)); }
 
@@ -20,6 +22,7 @@ class BuildContext {
   const Box domain;
   const double endTime;
   std::mt19937_64& rng;
+  const std::filesystem::path caseFolder;  // files named in the case (meshes) are relative to it
   Topology topology;  // set by the boundaries before anything is inserted
 };
 

@@ -61,7 +61,8 @@ RunPlan buildRun(const LoadedCase& loaded) {
                  s.real("poisson_ratio"), s.boolean("rigid"), s.where});
 
   std::mt19937_64 rng(static_cast<std::uint64_t>(sim.integer("seed")));
-  BuildContext context(species, settings.domain, settings.endTime, rng);
+  BuildContext context(species, settings.domain, settings.endTime, rng,
+                       std::filesystem::path(loaded.path).parent_path());
 
   for (const auto& b : buildAll<Boundary>(root.list("boundaries"), context, errors)) {
     try {

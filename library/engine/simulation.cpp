@@ -159,31 +159,34 @@ void Simulation::pairForce(std::size_t i, std::size_t j, std::size_t reactionTo)
 
 void Simulation::wallForces() {
   auto& p = particles_;
+  std::vector<WallContact> found;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Wall& wall = *walls_[w];
     for (std::size_t i = 0; i < p.owned(); ++i) {
       const PairLaw& law = laws_(p.species[i], wall.species());
-      double d;
-      Vec3 wallNormal;
-      if (!wall.distance(p.position[i], p.radius[i] + law.interactionDistance(), d, wallNormal)) continue;
-      ContactGeometry c;
-      c.normal = -wallNormal;  // from the particle towards the wall
-      c.overlap = p.radius[i] - d;
-      if (c.overlap > settings_.maxOverlapFraction * p.radius[i])
-        tooDeep(p.id[i], "wall " + std::to_string(w + 1), c.overlap, p.radius[i]);
-      c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
-      c.leverJ = 0;
-      const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;
-      c.relativeAngularVelocity = p.angularVelocity[i];
-      c.relativeVelocity = p.velocity[i] - wall.velocityAt(contactPoint) + c.leverI * p.angularVelocity[i].cross(c.normal);
-      c.reducedMass = p.mass(i);
-      c.reducedRadius = p.radius[i];
-      ContactState& state = history_.state(ContactHistory::wallKey(p.id[i], w), step_);
-      const ContactResult r = computeContact(law, c, state, settings_.timeStep);
-      p.force[i] += r.force;
-      p.torque[i] += r.torqueI;
-      wall.force -= r.force;
-      wall.torque -= contactPoint.cross(r.force);
+      found.clear();
+      wall.contacts(p.position[i], p.radius[i] + law.interactionDistance(), found);
+      for (const WallContact& contact : found) {
+        ContactGeometry c;
+        c.normal = -contact.normal;  // from the particle towards the wall
+        c.overlap = p.radius[i] - contact.distance;
+        if (c.overlap > settings_.maxOverlapFraction * p.radius[i])
+          tooDeep(p.id[i], "wall " + std::to_string(w + 1), c.overlap, p.radius[i]);
+        c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
+        c.leverJ = 0;
+        const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;
+        c.relativeAngularVelocity = p.angularVelocity[i];
+        c.relativeVelocity =
+            p.velocity[i] - wall.velocityAt(contactPoint) + c.leverI * p.angularVelocity[i].cross(c.normal);
+        c.reducedMass = p.mass(i);
+        c.reducedRadius = p.radius[i];
+        ContactState& state = history_.state(ContactHistory::wallKey(p.id[i], w, contact.feature), step_);
+        const ContactResult r = computeContact(law, c, state, settings_.timeStep);
+        p.force[i] += r.force;
+        p.torque[i] += r.torqueI;
+        wall.force -= r.force;
+        wall.torque -= (contactPoint - wall.reference()).cross(r.force);
+      }
     }
   }
 }
@@ -239,12 +242,13 @@ Simulation::Overlap Simulation::largestOverlap() const {
     const double depth = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
     if (depth > 0) consider(depth, std::min(p.radius[i], p.radius[j]), std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]), -1);
   });
+  std::vector<WallContact> found;
   for (std::size_t w = 0; w < walls_.size(); ++w)
     for (std::size_t i = 0; i < p.owned(); ++i) {
-      double d;
-      Vec3 n;
-      if (walls_[w]->distance(p.position[i], p.radius[i], d, n))
-        consider(p.radius[i] - d, p.radius[i], p.id[i], 0, static_cast<int>(w));
+      found.clear();
+      walls_[w]->contacts(p.position[i], p.radius[i], found);
+      for (const auto& contact : found)
+        consider(p.radius[i] - contact.distance, p.radius[i], p.id[i], 0, static_cast<int>(w));
     }
   return worst;
 }

@@ -9,24 +9,16 @@
 
 namespace dpm {
 
-PlaneWall::PlaneWall(int species, const Vec3& point, const Vec3& normal, TimeVector velocity)
-    : Wall(species), point_(point), normal_(normal.normalized()), velocity_(std::move(velocity)),
-      currentVelocity_(velocity_(0)) {}
+PlaneWall::PlaneWall(int species, const Vec3& point, const Vec3& normal, WallMotion motion)
+    : Wall(species, point, std::move(motion)), normal_(normal.normalized()) {}
 
-bool PlaneWall::distance(const Vec3& x, double range, double& d, Vec3& normal) const {
-  d = (x - point_).dot(normal_);
-  normal = normal_;
-  return d < range;
-}
-
-void PlaneWall::advance(double t, double dt) {
-  // Midpoint rule: exact for velocities linear in t, and the same sequence on every run.
-  const Vec3 v = velocity_(t + 0.5 * dt);
-  point_ += v * dt;
-  currentVelocity_ = velocity_(t + dt);
+void PlaneWall::localContacts(const Vec3& x, double range, std::vector<WallContact>& out) const {
+  const double d = x.dot(normal_);
+  if (d < range) out.push_back({d, normal_, 0});
 }
 
 SurfaceMesh PlaneWall::surface(const Box& view) const {
+  const Vec3 point_ = point(), normal_ = normal();
   // The polygon where the plane cuts the view box: intersect the 12 box edges, order by angle.
   std::vector<Vec3> corners;
   for (int c = 0; c < 8; ++c)
@@ -67,18 +59,16 @@ SurfaceMesh PlaneWall::surface(const Box& view) const {
   return mesh;
 }
 
-void registerWalls(Catalog& catalog) {
-  catalog.kind("wall", "a surface that particles collide with");
+void registerPlaneWall(Catalog& catalog) {
   Spec s("plane", "an infinite plane wall; particles are on the side its normal points to");
-  s.vector("point", Dimension::Length(), "a point on the plane (at t = 0)");
+  s.vector("point", Dimension::Length(), "a point on the plane at t = 0; the reference point of its motion");
   s.vector("normal", Dimension::none(), "normal pointing towards the particles (normalised on load)");
   s.reference("species", "species", "the material of the wall");
-  s.vectorFunction("velocity", Dimension::Velocity(), "velocity of the plane, may depend on t")
-      .byDefault("0 0 0");
+  declareMotion(s);
   Factory<Wall>::add(catalog, "wall", std::move(s), [](const Params& p, BuildContext& context) {
     if (p.vector("normal").norm() == 0) throw CaseError(p.whereOf("normal"), "'normal' of a plane must not be zero");
     return std::make_unique<PlaneWall>(context.speciesIndex(p, "species"), p.vector("point"), p.vector("normal"),
-                                       p.vectorFunction("velocity"));
+                                       WallMotion::fromParams(p));
   });
 }
 

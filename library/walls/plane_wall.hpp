@@ -1,26 +1,22 @@
 #pragma once
-#include "expr/time_function.hpp"
 #include "walls/wall.hpp"
 
 namespace dpm {
 
-// An infinite plane. Particles live on the side the normal points to.
+// An infinite plane through its reference point. Particles live on the side the normal points to.
 class PlaneWall final : public Wall {
  public:
-  PlaneWall(int species, const Vec3& point, const Vec3& normal, TimeVector velocity);
+  PlaneWall(int species, const Vec3& point, const Vec3& normal, WallMotion motion = {});
 
-  bool distance(const Vec3& x, double range, double& d, Vec3& normal) const override;
-  Vec3 velocityAt(const Vec3&) const override { return currentVelocity_; }
-  void advance(double t, double dt) override;
   SurfaceMesh surface(const Box& view) const override;
+  Vec3 point() const { return reference(); }
+  Vec3 normal() const { return directionToWorld(normal_); }
 
-  const Vec3& point() const { return point_; }
-  const Vec3& normal() const { return normal_; }
+ protected:
+  void localContacts(const Vec3& x, double range, std::vector<WallContact>& out) const override;
 
  private:
-  Vec3 point_, normal_;
-  TimeVector velocity_;
-  Vec3 currentVelocity_;
+  Vec3 normal_;  // body frame
 };
 
 }  // namespace dpm

@@ -1,15 +1,21 @@
 #pragma once
-// A wall: a surface particles collide with, made of a species. Walls may move; they report the
-// force and torque that particles exert on them.
+// A wall: a surface that particles collide with, made of a species. Every wall can move: its body frame
+// translates with a velocity and rotates with an angular velocity about its reference point, both
+// muParser expressions of t. Walls report the force and torque that particles exert on them.
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/box.hpp"
 #include "core/vec.hpp"
+#include "expr/time_function.hpp"
 
 namespace dpm {
 
 class Catalog;
+class Params;
+class Spec;
 
 // A polygonal picture of a wall for output (VTK), clipped to a view box for unbounded walls.
 struct SurfaceMesh {
@@ -17,28 +23,55 @@ struct SurfaceMesh {
   std::vector<std::vector<int>> polygons;
 };
 
+// One contact between a sphere centre and a wall surface.
+struct WallContact {
+  double distance;     // from the surface to the centre
+  Vec3 normal;         // unit, from the wall towards the centre
+  std::uint32_t feature = 0;  // which part of the wall (a triangle of a mesh), so history follows it
+};
+
+struct WallMotion {
+  TimeVector velocity;         // of the reference point
+  TimeVector angularVelocity;  // about the reference point
+  static WallMotion fromParams(const Params& p);  // the keys that declareMotion() adds
+};
+
 class Wall {
  public:
-  explicit Wall(int species) : species_(species) {}
+  Wall(int species, const Vec3& reference, WallMotion motion);
   virtual ~Wall() = default;
 
   int species() const { return species_; }
 
-  // For a sphere centre x: its distance from the surface and the unit normal from the wall towards x.
-  // Returns false when x is farther than `range` from the wall, so that no contact is possible.
-  virtual bool distance(const Vec3& x, double range, double& d, Vec3& normal) const = 0;
+  // Appends the contacts of a sphere centre x with this wall closer than `range` (world frame).
+  void contacts(const Vec3& x, double range, std::vector<WallContact>& out) const;
   // Velocity of the wall's material point at x.
-  virtual Vec3 velocityAt(const Vec3& x) const = 0;
-  // Moves the wall from time t to t + dt.
-  virtual void advance(double t, double dt) = 0;
+  Vec3 velocityAt(const Vec3& x) const { return velocity_ + angularVelocity_.cross(x - reference_); }
+  // Moves the wall from time t to t + dt (midpoint rule for both translation and rotation).
+  void advance(double t, double dt);
   virtual SurfaceMesh surface(const Box& view) const = 0;
 
-  // Force and torque (about the origin) exerted on the wall by particles in the last step.
+  const Vec3& reference() const { return reference_; }
+  Vec3 toWorld(const Vec3& local) const { return reference_ + rotation_ * local; }
+  Vec3 directionToWorld(const Vec3& local) const { return rotation_ * local; }
+
+  // Force and torque (about the reference point) exerted on the wall by particles in the last step.
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+
+ protected:
+  // The same in the wall's body frame, where x is relative to the reference point.
+  virtual void localContacts(const Vec3& x, double range, std::vector<WallContact>& out) const = 0;
 
  private:
   int species_;
+  Vec3 reference_;
+  Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
+  WallMotion motion_;
+  Vec3 velocity_, angularVelocity_;
 };
+
+// Adds the motion keys (velocity, angular_velocity) to a wall's spec.
+void declareMotion(Spec& spec);
 
 void registerWalls(Catalog& catalog);
 

@@ -1,0 +1,45 @@
+#include "walls/wall.hpp"
+
+#include "params/params.hpp"
+#include "params/spec.hpp"
+
+namespace dpm {
+
+Wall::Wall(int species, const Vec3& reference, WallMotion motion)
+    : species_(species), reference_(reference), motion_(std::move(motion)), velocity_(motion_.velocity(0)),
+      angularVelocity_(motion_.angularVelocity(0)) {}
+
+void Wall::contacts(const Vec3& x, double range, std::vector<WallContact>& out) const {
+  const std::size_t first = out.size();
+  localContacts(rotation_.transpose() * (x - reference_), range, out);
+  for (std::size_t k = first; k < out.size(); ++k) out[k].normal = rotation_ * out[k].normal;
+}
+
+void Wall::advance(double t, double dt) {
+  const Vec3 v = motion_.velocity(t + 0.5 * dt);
+  const Vec3 w = motion_.angularVelocity(t + 0.5 * dt);
+  reference_ += v * dt;
+  const double angle = w.norm() * dt;
+  if (angle > 0) {
+    rotation_ = Eigen::AngleAxisd(angle, w.normalized()).toRotationMatrix() * rotation_;
+    // Re-orthonormalise now and then costs nothing here and keeps round-off from skewing the frame.
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(rotation_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    rotation_ = svd.matrixU() * svd.matrixV().transpose();
+  }
+  velocity_ = motion_.velocity(t + dt);
+  angularVelocity_ = motion_.angularVelocity(t + dt);
+}
+
+WallMotion WallMotion::fromParams(const Params& p) {
+  return {p.vectorFunction("velocity"), p.vectorFunction("angular_velocity")};
+}
+
+void declareMotion(Spec& s) {
+  s.vectorFunction("velocity", Dimension::Velocity(), "velocity of the wall's reference point, may depend on t")
+      .byDefault("0 0 0");
+  s.vectorFunction("angular_velocity", Dimension::AngularVelocity(),
+                   "angular velocity about the reference point, may depend on t (e.g. [0, 0, \"2*pi*min(t, 1)\"])")
+      .byDefault("0 0 0");
+}
+
+}  // namespace dpm

@@ -1,0 +1,155 @@
+// Walls against their geometry: distance, normal and contact point; motion (translation and rotation).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <numbers>
+
+#include "../integration/case_helpers.hpp"
+#include "walls/plane_wall.hpp"
+
+using namespace dpm;
+
+namespace {
+std::vector<WallContact> contactsOf(const Wall& wall, const Vec3& x, double range) {
+  std::vector<WallContact> out;
+  wall.contacts(x, range, out);
+  return out;
+}
+
+WallMotion spinning(const std::string& wz) {
+  std::string error;
+  return {TimeVector(), TimeVector({TimeFunction(0.0), TimeFunction(0.0), *TimeFunction::parse(wz, &error)})};
+}
+}  // namespace
+
+TEST(PlaneWall, DistanceAndNormal) {
+  const PlaneWall wall(0, Vec3(0, 0, 1), Vec3(0, 0, 2));  // the normal is normalised
+  const auto c = contactsOf(wall, Vec3(5, -3, 1.25), 0.5);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_DOUBLE_EQ(c[0].distance, 0.25);
+  EXPECT_EQ(c[0].normal, Vec3(0, 0, 1));
+  EXPECT_TRUE(contactsOf(wall, Vec3(0, 0, 2), 0.5).empty());  // out of range: no contact possible
+}
+
+TEST(PlaneWall, InclinedPlane) {
+  const PlaneWall wall(0, Vec3(1, 0, 0), Vec3(1, 1, 0));
+  const auto c = contactsOf(wall, Vec3(2, 1, 7), 10);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR((c[0].normal - Vec3(1, 1, 0).normalized()).norm(), 0, 1e-15);
+}
+
+TEST(PlaneWall, TranslatesWithItsVelocityExpression) {
+  std::string error;
+  PlaneWall wall(0, Vec3::Zero(), Vec3(0, 0, 1),
+                 {TimeVector({TimeFunction(0.0), TimeFunction(0.0), *TimeFunction::parse("2*t", &error)}), TimeVector()});
+  // z(t) = t^2; the midpoint rule integrates a linear velocity exactly.
+  for (int k = 0; k < 10; ++k) wall.advance(0.1 * k, 0.1);
+  EXPECT_NEAR(wall.point().z(), 1.0, 1e-12);
+  EXPECT_NEAR(wall.velocityAt(Vec3::Zero()).z(), 2.0, 1e-12);
+}
+
+TEST(PlaneWall, RotatesAboutItsReferencePoint) {
+  // A quarter turn about z turns the normal from +x to +y.
+  PlaneWall wall(0, Vec3(1, 1, 0), Vec3(1, 0, 0), spinning("pi/2"));
+  for (int k = 0; k < 100; ++k) wall.advance(0.01 * k, 0.01);
+  EXPECT_NEAR((wall.normal() - Vec3(0, 1, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((wall.point() - Vec3(1, 1, 0)).norm(), 0, 1e-15);
+  // The material velocity is w x (x - reference).
+  EXPECT_NEAR((wall.velocityAt(Vec3(2, 1, 0)) - Vec3(0, std::numbers::pi / 2, 0)).norm(), 0, 1e-12);
+  const auto c = contactsOf(wall, Vec3(1, 1.5, 0), 1);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.5, 1e-12);
+}
+
+TEST(PlaneWall, SurfaceIsTheCutThroughTheViewBox) {
+  const PlaneWall wall(0, Vec3(0, 0, 0.5), Vec3(0, 0, 1));
+  const SurfaceMesh mesh = wall.surface(Box{Vec3(0, 0, 0), Vec3(1, 2, 1)});
+  ASSERT_EQ(mesh.points.size(), 4u);
+  for (const auto& p : mesh.points) EXPECT_DOUBLE_EQ(p.z(), 0.5);
+  ASSERT_EQ(mesh.polygons.size(), 1u);
+  EXPECT_EQ(mesh.polygons[0].size(), 4u);
+}
+
+TEST(PlaneWall, WallOnAFaceOfTheViewIsThatFace) {
+  const PlaneWall wall(0, Vec3(0, 0, 0), Vec3(1, 0, 0));
+  const SurfaceMesh mesh = wall.surface(Box{Vec3(0, 0, 0), Vec3(1, 2, 3)});
+  ASSERT_EQ(mesh.points.size(), 4u);
+  for (const auto& p : mesh.points) {
+    EXPECT_DOUBLE_EQ(p.x(), 0);
+    EXPECT_TRUE(p.y() == 0 || p.y() == 2);
+    EXPECT_TRUE(p.z() == 0 || p.z() == 3);
+  }
+}
+
+namespace {
+// A case with one wall, built through the registry, so that the spec and factory are tested too.
+RunPlan withWall(const std::string& name, const std::string& wall, const std::string& extraFile = "",
+                 const std::string& extraText = "") {
+  const auto dir = test::scratchDir(name);
+  if (!extraFile.empty()) std::ofstream(dir / extraFile) << extraText;
+  const std::string yaml = "simulation: {end_time: 1, time_step: 1e-6, domain: {min: [-1, -1, -1], max: [1, 1, 1]}}\n"
+                           "species: [{name: s, density: 1000}]\n"
+                           "contact_laws: [{normal: {type: linear_spring_dashpot, stiffness: 100}}]\n"
+                           "particles: [{type: particle, species: s, radius: 0.01, position: [0.5, 0.5, 0.5]}]\n"
+                           "walls: [" + wall + "]\n";
+  std::ofstream(dir / (name + ".yaml")) << yaml;
+  return buildRun(loadCase((dir / (name + ".yaml")).string()));
+}
+}  // namespace
+
+TEST(CylinderWall, InsideAndOutside) {
+  RunPlan inside = withWall("cyl_in", "{type: cylinder, species: s, point: [0, 0, 0], axis: [0, 0, 2], radius: 0.8}");
+  const Wall& drum = *inside.simulation->walls()[0];
+  auto c = contactsOf(drum, Vec3(0.6, 0, 0.3), 0.5);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.2, 1e-15);
+  EXPECT_NEAR((c[0].normal - Vec3(-1, 0, 0)).norm(), 0, 1e-15);  // towards the axis
+  RunPlan outside = withWall("cyl_out", "{type: cylinder, species: s, point: [0, 0, 0], axis: [0, 0, 1], radius: 0.1, "
+                                        "particles: outside}");
+  c = contactsOf(*outside.simulation->walls()[0], Vec3(0, 0.3, 0), 0.5);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.2, 1e-15);
+  EXPECT_NEAR((c[0].normal - Vec3(0, 1, 0)).norm(), 0, 1e-15);
+}
+
+TEST(CylinderWall, RotatingDrumMovesItsSurface) {
+  RunPlan plan = withWall("drum", "{type: cylinder, species: s, point: [0, 0, 0], axis: [0, 0, 1], radius: 0.8, "
+                                  "angular_velocity: [0, 0, \"2*pi\"]}");
+  const Wall& drum = *plan.simulation->walls()[0];
+  EXPECT_NEAR((drum.velocityAt(Vec3(0.8, 0, 0)) - Vec3(0, 2 * std::numbers::pi * 0.8, 0)).norm(), 0, 1e-12);
+}
+
+TEST(MeshWall, ClosestPointsOnFaceEdgeAndVertexOfAnStl) {
+  // Two triangles forming the unit square in z = 0.
+  const std::string stl = "solid square\n"
+                          " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 1 1 0\n"
+                          "  endloop\n endfacet\n"
+                          " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 1 0\n   vertex 0 1 0\n"
+                          "  endloop\n endfacet\nendsolid square\n";
+  RunPlan plan = withWall("mesh", "{type: mesh, species: s, file: square.stl}", "square.stl", stl);
+  const Wall& mesh = *plan.simulation->walls()[0];
+  auto c = contactsOf(mesh, Vec3(0.7, 0.2, 0.05), 0.1);  // above a face
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.05, 1e-15);
+  EXPECT_NEAR((c[0].normal - Vec3(0, 0, 1)).norm(), 0, 1e-15);
+  c = contactsOf(mesh, Vec3(0.5, 0.5, -0.05), 0.1);  // below the shared diagonal: one contact, not two
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR((c[0].normal - Vec3(0, 0, -1)).norm(), 0, 1e-12);
+  c = contactsOf(mesh, Vec3(1.03, 1.04, 0), 0.1);  // beyond a corner: the vertex (1, 1, 0), once
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.05, 1e-12);
+  c = contactsOf(mesh, Vec3(0.5, -0.03, 0.04), 0.1);  // beside an edge
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.05, 1e-12);
+  EXPECT_TRUE(contactsOf(mesh, Vec3(0.5, 0.5, 0.2), 0.1).empty());
+}
+
+TEST(MeshWall, MissingFileIsACaseError) {
+  try {
+    withWall("mesh_missing", "{type: mesh, species: s, file: nowhere.stl}");
+    FAIL() << "a missing mesh file must be refused";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open the mesh file"), std::string::npos) << e.what();
+  }
+}
