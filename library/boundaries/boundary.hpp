@@ -1,7 +1,9 @@
 #pragma once
 // Boundaries change what happens at the edges of the domain. Periodic boundaries only mark an axis
-// periodic; the engine then wraps positions and makes ghost images across it.
+// periodic (the engine then wraps positions and makes ghost images across it); others act on the
+// particles once per step (deletion).
 #include <array>
+#include <cstddef>
 
 namespace dpm {
 
@@ -11,10 +13,15 @@ struct Topology {
   std::array<bool, 3> periodic{false, false, false};
 };
 
+class ParticleStore;
+
 class Boundary {
  public:
   virtual ~Boundary() = default;
-  virtual void configure(Topology& topology) const = 0;
+  virtual void configure(Topology&) const {}
+  // Called once per step after the drift, with no ghosts present. Returns how many particles it removed.
+  virtual bool actsDuringRun() const { return false; }
+  virtual std::size_t duringRun(ParticleStore&, double /*t*/) { return 0; }
 };
 
 void registerBoundaries(Catalog& catalog);

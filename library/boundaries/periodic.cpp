@@ -25,8 +25,11 @@ class PeriodicBoundary final : public Boundary {
 
 }  // namespace
 
+void registerDeleteBox(Catalog& catalog);
+
 void registerBoundaries(Catalog& catalog) {
   catalog.kind("boundary", "a condition at the edges of the simulation domain");
+  registerDeleteBox(catalog);
   Spec s("periodic", "periodic in one axis, between the domain's faces in that axis");
   s.choice("axis", {"x", "y", "z"}, "the periodic axis");
   Factory<Boundary>::add(catalog, "boundary", std::move(s), [](const Params& p, BuildContext&) {

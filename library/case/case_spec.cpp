@@ -1,5 +1,7 @@
 #include "case/case_spec.hpp"
 
+#include "params/common_specs.hpp"
+
 namespace dpm {
 namespace {
 
@@ -15,15 +17,16 @@ Spec simulationSpec() {
   s.boolean("allow_unsafe_time_step",
             "run even if 'time_step' exceeds 1/10 of the shortest contact duration (results may be wrong)")
       .byDefault("false");
-  Spec box("box", "an axis-aligned box");
-  box.vector("min", Dimension::Length(), "lower corner");
-  box.vector("max", Dimension::Length(), "upper corner");
-  s.section("domain", std::move(box), "the simulation domain; periodic boundaries act on its faces");
+  s.section("domain", boxSpec(), "the simulation domain; periodic boundaries act on its faces");
   s.vector("gravity", Dimension::Acceleration(), "gravitational acceleration").byDefault("0 0 0");
   s.real("max_overlap", Dimension::none(),
          "an overlap above this fraction of the smaller radius stops the run (the contact is too soft)")
       .byDefault("0.5")
       .in(Range{0.0, 1.0, true, false});
+  s.choice("neighbour_search", {"auto", "linked_cells", "hierarchical_grid"},
+           "how contacts are found; auto takes the hierarchical grid when the largest radius is at least 3 times the "
+           "smallest (including particles inserted during the run)")
+      .byDefault("auto");
   s.integer("seed", "seed of the random number generator (same seed, same run)").byDefault("1").in(Range::atLeast(0));
   return s;
 }

@@ -64,12 +64,14 @@ RunPlan buildRun(const LoadedCase& loaded) {
   BuildContext context(species, settings.domain, settings.endTime, rng,
                        std::filesystem::path(loaded.path).parent_path());
 
-  for (const auto& b : buildAll<Boundary>(root.list("boundaries"), context, errors)) {
+  std::vector<std::unique_ptr<Boundary>> runBoundaries;
+  for (auto& b : buildAll<Boundary>(root.list("boundaries"), context, errors)) {
     try {
       b->configure(context.topology);
     } catch (const CaseError& e) {
       for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
     }
+    if (b->actsDuringRun()) runBoundaries.push_back(std::move(b));
   }
   settings.topology = context.topology;
   auto walls = buildAll<Wall>(root.list("walls"), context, errors);
@@ -91,9 +93,22 @@ RunPlan buildRun(const LoadedCase& loaded) {
   }
   throwIfAny(errors);
 
+  // What run-time inserters will add: its species and smallest sizes.
+  std::vector<std::pair<int, double>> future;
+  double futureLargest = 0;
+  for (const auto& inserter : inserters)
+    if (inserter->actsDuringRun()) {
+      for (int sp : inserter->runTimeSpecies()) future.emplace_back(sp, inserter->smallestRadius());
+      futureLargest = std::max(futureLargest, inserter->largestRadius());
+    }
+  if (particles.owned() == 0 && future.empty())
+    errors.error(root.whereOf("particles"), "the case creates no particles; add an insertion under 'particles'");
+  throwIfAny(errors);
+
   // Which species pairs can touch: particle-particle and particle-wall.
   std::set<int> particleSpecies;
   for (std::size_t i = 0; i < particles.owned(); ++i) particleSpecies.insert(particles.species[i]);
+  for (const auto& [sp, r] : future) particleSpecies.insert(sp);
   std::set<std::pair<int, int>> touching;
   for (int a : particleSpecies) {
     for (int b : particleSpecies)
@@ -111,7 +126,7 @@ RunPlan buildRun(const LoadedCase& loaded) {
 
   // From here on, problems are collected and reported together after the scene is built.
   // The time step: derived from the fastest contact, or the user's, checked against it.
-  const SafeStep safe = safeTimeStep(particles, laws, walls, species);
+  const SafeStep safe = safeTimeStep(particles, laws, walls, species, future);
   if (sim.has("time_step")) {
     settings.timeStep = sim.real("time_step");
     if (safe.contactDuration > 0 && settings.timeStep > safe.contactDuration / kLargestStepFraction &&
@@ -140,15 +155,30 @@ RunPlan buildRun(const LoadedCase& loaded) {
   // A periodic axis must be long enough that a particle never meets two images of the same neighbour.
   double largest = 0;
   for (std::size_t i = 0; i < particles.owned(); ++i) largest = std::max(largest, particles.radius[i]);
+  largest = std::max(largest, futureLargest);
   for (int a = 0; a < 3; ++a)
     if (settings.topology.periodic[static_cast<std::size_t>(a)] && settings.domain.size()[a] < 4 * largest)
       errors.error(domain.where, std::string("the domain is too short in the periodic axis ") + char('x' + a) +
                                      ": " + formatNumber(settings.domain.size()[a]) +
                                      " m is less than four radii of the largest particle");
 
+  // Neighbour search: the hierarchical grid pays off once sizes differ by a factor of about 3.
+  double smallestRadius = largest;
+  for (std::size_t i = 0; i < particles.owned(); ++i) smallestRadius = std::min(smallestRadius, particles.radius[i]);
+  for (const auto& [sp, r] : future) smallestRadius = std::min(smallestRadius, r);
+  const std::string search = sim.string("neighbour_search");
+  settings.hierarchicalGrid = search == "hierarchical_grid" || (search == "auto" && largest >= 3 * smallestRadius);
+  plan.notes.push_back(std::string("neighbour search: ") + (settings.hierarchicalGrid ? "hierarchical grid" : "linked cells") +
+                       (search == "auto" ? " (auto, size ratio " + formatNumber(largest / smallestRadius) + ")" : ""));
+
   const std::size_t count = particles.owned();
   plan.simulation = std::make_unique<Simulation>(settings, std::move(species), std::move(laws), std::move(walls),
                                                  std::move(particles));
+  // Its own random stream, so that adding a run-time inserter does not change the initial scene.
+  plan.simulation->seedRunRandom(static_cast<std::uint64_t>(sim.integer("seed")) ^ 0x9E3779B97F4A7C15ULL);
+  for (auto& b : runBoundaries) plan.simulation->addDuringRun(std::move(b));
+  for (auto& inserter : inserters)
+    if (inserter->actsDuringRun()) plan.simulation->addDuringRun(std::move(inserter));
   if (const auto overlap = plan.simulation->largestOverlap(); overlap.relative > kInitialOverlapTolerance) {
     // Name the insertions (and wall) involved, which is what the user can edit.
     auto insertionOf = [&](std::uint64_t id) {

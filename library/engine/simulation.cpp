@@ -12,16 +12,34 @@ Simulation::Simulation(SimulationSettings settings, SpeciesTable species, Contac
                        std::vector<std::unique_ptr<Wall>> walls, ParticleStore particles)
     : settings_(std::move(settings)), species_(std::move(species)), laws_(std::move(laws)),
       walls_(std::move(walls)), particles_(std::move(particles)) {
-  // The largest centre distance at which two particles interact: two of the largest, plus adhesion reach.
-  double largest = 0, reach = 0;
+  double largest = 0;
   for (std::size_t i = 0; i < particles_.owned(); ++i) largest = std::max(largest, particles_.radius[i]);
-  for (int a = 0; a < laws_.speciesCount(); ++a)
-    for (int b = 0; b < laws_.speciesCount(); ++b) reach = std::max(reach, laws_(a, b).interactionDistance());
-  range_ = 2 * largest + reach;
+  updateRange(largest);
   wrapPeriodic();
   makeGhosts();
-  cells_.build(particles_.position, range_);  // for largestOverlap() before the first forces
+  buildNeighbourSearch();  // for largestOverlap() before the first forces
 }
+
+void Simulation::updateRange(double largestRadius) {
+  // The largest centre distance at which two particles interact: two of the largest, plus adhesion reach.
+  for (int a = 0; a < laws_.speciesCount(); ++a)
+    for (int b = 0; b < laws_.speciesCount(); ++b) reach_ = std::max(reach_, laws_(a, b).interactionDistance());
+  range_ = std::max(range_, 2 * largestRadius + reach_);
+}
+
+void Simulation::buildNeighbourSearch() {
+  if (settings_.hierarchicalGrid)
+    hgrid_.build(particles_.position, particles_.radius, reach_);
+  else
+    cells_.build(particles_.position, range_);
+}
+
+void Simulation::addDuringRun(std::unique_ptr<Inserter> inserter) {
+  updateRange(inserter->largestRadius());
+  runInserters_.push_back(std::move(inserter));
+}
+
+void Simulation::addDuringRun(std::unique_ptr<Boundary> boundary) { runBoundaries_.push_back(std::move(boundary)); }
 
 void Simulation::ensureForces() {
   if (forcesReady_) return;
@@ -39,6 +57,11 @@ void Simulation::step() {
   ++step_;
   checkFinite();  // one pass over the owned particles: cheap next to the forces, and stops a blow-up at once
   wrapPeriodic();
+  if (!runBoundaries_.empty() || !runInserters_.empty()) {
+    particles_.clearGhosts();
+    for (auto& b : runBoundaries_) removed_ += b->duringRun(particles_, time_);
+    for (auto& in : runInserters_) inserted_ += in->duringRun(particles_, time_ - dt, dt, rng_);
+  }
   makeGhosts();
   computeForces();
   kick(0.5 * dt);
@@ -91,8 +114,8 @@ void Simulation::computeForces() {
     p.torque[i].setZero();
   }
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
-  cells_.build(p.position, range_);
-  cells_.forEachPair([&](int a, int b) {
+  buildNeighbourSearch();
+  forEachCandidatePair([&](int a, int b) {
     std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
     if (p.isGhost(i) && p.isGhost(j)) return;
     if (p.isGhost(i)) std::swap(i, j);  // i is owned from here on
@@ -236,7 +259,7 @@ Simulation::Overlap Simulation::largestOverlap() const {
   auto consider = [&](double depth, double radius, std::uint64_t a, std::uint64_t b, int wall) {
     if (depth / radius > worst.relative) worst = {depth / radius, depth, a, b, wall};
   };
-  cells_.forEachPair([&](int a, int b) {
+  forEachCandidatePair([&](int a, int b) {
     const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
     if (p.isGhost(i) && p.isGhost(j)) return;
     const double depth = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();

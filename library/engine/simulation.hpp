@@ -7,10 +7,14 @@
 #include <string>
 #include <vector>
 
+#include <random>
+
 #include "boundaries/boundary.hpp"
+#include "insertion/inserter.hpp"
 #include "contact/contact_history.hpp"
 #include "contact/contact_table.hpp"
 #include "core/box.hpp"
+#include "neighbour/hierarchical_grid.hpp"
 #include "neighbour/linked_cells.hpp"
 #include "particles/particle_store.hpp"
 #include "particles/species.hpp"
@@ -27,12 +31,22 @@ struct SimulationSettings {
   // An overlap beyond this fraction of the smaller radius stops the run: the contact is far too soft
   // for the impact (particles would pass through each other), and the results would be silently wrong.
   double maxOverlapFraction = 0.5;
+  // Neighbour search: linked cells, or a hierarchical grid for polydisperse packings.
+  bool hierarchicalGrid = false;
 };
 
 class Simulation {
  public:
   Simulation(SimulationSettings settings, SpeciesTable species, ContactTable laws,
              std::vector<std::unique_ptr<Wall>> walls, ParticleStore particles);
+
+  // Inserters and boundaries that act in every step (rate insertion, outflow); `seed` starts the random
+  // stream they draw from.
+  void addDuringRun(std::unique_ptr<Inserter> inserter);
+  void addDuringRun(std::unique_ptr<Boundary> boundary);
+  void seedRunRandom(std::uint64_t seed) { rng_.seed(seed); }
+  std::size_t inserted() const { return inserted_; }
+  std::size_t removed() const { return removed_; }
 
   void step();  // advances by one time step
   // Computes the forces of the current state if that has not happened yet (before the first step, and
@@ -65,10 +79,19 @@ class Simulation {
 
  private:
   void wrapPeriodic();
+  void updateRange(double largestRadius);
   void makeGhosts();
   void computeForces();
   void kick(double dt);
   void pairForce(std::size_t i, std::size_t j, std::size_t reactionTo);
+  void buildNeighbourSearch();
+  template <class Visit>
+  void forEachCandidatePair(Visit&& visit) const {
+    if (settings_.hierarchicalGrid)
+      hgrid_.forEachPair(visit);
+    else
+      cells_.forEachPair(visit);
+  }
   [[noreturn]] void tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const;
   void wallForces();
 
@@ -79,10 +102,16 @@ class Simulation {
   ParticleStore particles_;
   ContactHistory history_;
   LinkedCells cells_;
+  HierarchicalGrid hgrid_;
   double range_ = 0;  // largest centre distance at which two particles touch
+  double reach_ = 0;  // largest surface separation at which two particles interact (adhesion)
   double time_ = 0;
   long step_ = 0;
   bool forcesReady_ = false;
+  std::vector<std::unique_ptr<Inserter>> runInserters_;
+  std::vector<std::unique_ptr<Boundary>> runBoundaries_;
+  std::mt19937_64 rng_;
+  std::size_t inserted_ = 0, removed_ = 0;
 };
 
 }  // namespace dpm

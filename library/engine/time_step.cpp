@@ -6,7 +6,8 @@
 namespace dpm {
 
 SafeStep safeTimeStep(const ParticleStore& particles, const ContactTable& laws,
-                      const std::vector<std::unique_ptr<Wall>>& walls, const SpeciesTable& species) {
+                      const std::vector<std::unique_ptr<Wall>>& walls, const SpeciesTable& species,
+                      const std::vector<std::pair<int, double>>& future) {
   // The smallest particle of each species has the shortest contacts (t_c grows with size for both laws).
   struct Smallest {
     double mass, radius;
@@ -15,6 +16,11 @@ SafeStep safeTimeStep(const ParticleStore& particles, const ContactTable& laws,
   for (std::size_t i = 0; i < particles.owned(); ++i) {
     const Smallest candidate{particles.mass(i), particles.radius[i]};
     auto [it, inserted] = smallest.emplace(particles.species[i], candidate);
+    if (!inserted && candidate.radius < it->second.radius) it->second = candidate;
+  }
+  for (const auto& [sp, r] : future) {
+    const Smallest candidate{species[sp].density * 4.0 / 3.0 * 3.14159265358979323846 * r * r * r, r};
+    auto [it, inserted] = smallest.emplace(sp, candidate);
     if (!inserted && candidate.radius < it->second.radius) it->second = candidate;
   }
   SafeStep safe{std::numeric_limits<double>::infinity(), "", 0};

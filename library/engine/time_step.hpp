@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "contact/contact_table.hpp"
@@ -35,7 +36,9 @@ struct SafeStep {
   }
 };
 
+// `future` lists (species, smallest radius) of particles that will be inserted during the run.
 SafeStep safeTimeStep(const ParticleStore& particles, const ContactTable& laws,
-                      const std::vector<std::unique_ptr<Wall>>& walls, const SpeciesTable& species);
+                      const std::vector<std::unique_ptr<Wall>>& walls, const SpeciesTable& species,
+                      const std::vector<std::pair<int, double>>& future = {});
 
 }  // namespace dpm

@@ -1,7 +1,8 @@
 #pragma once
-// Inserters create particles. The ones here fill the domain before the first step; rate-based
-// insertion during the run comes later through the same kind.
+// Inserters create particles: before the first step (insert), during the run (duringRun), or both.
 #include <memory>
+#include <random>
+#include <vector>
 
 #include "params/params.hpp"
 #include "particles/particle_store.hpp"
@@ -14,7 +15,16 @@ class Catalog;
 class Inserter {
  public:
   virtual ~Inserter() = default;
+  // Before the first step.
   virtual void insert(ParticleStore& particles, BuildContext& context) = 0;
+  // During the run: called once per step, after the drift and with no ghosts present, for the step
+  // from t to t + dt. Returns how many particles it added.
+  virtual bool actsDuringRun() const { return false; }
+  virtual std::size_t duringRun(ParticleStore&, double /*t*/, double /*dt*/, std::mt19937_64&) { return 0; }
+  // What it may add during the run: sizes the neighbour search, the time step and the contact laws needed.
+  virtual double largestRadius() const { return 0; }
+  virtual double smallestRadius() const { return 0; }
+  virtual std::vector<int> runTimeSpecies() const { return {}; }
 };
 
 void registerInserters(Catalog& catalog);

@@ -1,5 +1,6 @@
 // Initial insertion: one particle, a lattice, or random positions without overlap in a box.
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <unordered_map>
 
@@ -8,58 +9,69 @@
 #include "engine/build_context.hpp"
 #include "insertion/inserter.hpp"
 #include "insertion/size_distribution.hpp"
+#include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
 namespace {
 
-Spec boxSpec() {
-  Spec s("box", "an axis-aligned box");
-  s.vector("min", Dimension::Length(), "lower corner");
-  s.vector("max", Dimension::Length(), "upper corner");
-  return s;
-}
-
-Box readBox(const Params& p) {
-  const Params& b = p.section("region");
-  if ((b.vector("max").array() <= b.vector("min").array()).any())
-    throw CaseError(b.whereOf("max"), "'max' of the region must be above 'min' in every axis");
-  return {b.vector("min"), b.vector("max")};
-}
-
 void commonKeys(Spec& s) {
-  s.reference("species", "species", "material of the inserted particles");
+  s.references("species", "species", "material(s) of the inserted particles; several make a mixture");
+  s.reals("fractions", Dimension::none(), "number fraction of each species (default: equal)")
+      .optional()
+      .in(Range::nonNegative());
   s.component("radius", "size_distribution", "particle radius (a number, or a size distribution)")
       .shorthand("constant", "value");
   s.vector("velocity", Dimension::Velocity(), "initial velocity of every particle").byDefault("0 0 0");
   s.real("random_velocity", Dimension::Velocity(),
-         "adds to each velocity component a uniform random value in [-a, a], then removes the mean")
+         "adds to each velocity component a uniform random value in [-a, a] (before the run: then removes the mean)")
       .byDefault("0")
       .in(Range::nonNegative());
 }
 
-// What every multi-particle inserter shares: species, size distribution, velocities.
+// What every multi-particle inserter shares: species mixture, size distribution, velocities.
 struct Common {
-  int species;
-  double density;
+  std::vector<int> species;
+  std::discrete_distribution<int> speciesPick;
   std::unique_ptr<SizeDistribution> radius;
   Vec3 velocity;
   double randomVelocity;
   SourceLocation where;
 
   Common(const Params& p, BuildContext& context)
-      : species(context.speciesIndex(p, "species")), density(context.species[species].density),
-        radius(Factory<SizeDistribution>::make(p.section("radius"), context)), velocity(p.vector("velocity")),
-        randomVelocity(p.real("random_velocity")), where(p.where) {}
+      : radius(Factory<SizeDistribution>::make(p.section("radius"), context)), velocity(p.vector("velocity")),
+        randomVelocity(p.real("random_velocity")), where(p.where) {
+    for (const auto& name : p.strings("species")) species.push_back(context.species.index(name));
+    std::vector<double> fractions(species.size(), 1.0);
+    if (p.has("fractions")) {
+      fractions = p.reals("fractions");
+      if (fractions.size() != species.size())
+        throw CaseError(p.whereOf("fractions"), "'fractions' must have one entry per species (" +
+                                                    std::to_string(species.size()) + ")");
+    }
+    speciesPick = std::discrete_distribution<int>(fractions.begin(), fractions.end());
+  }
+
+  // One species draws no random number, so that a single-species scene does not depend on this.
+  int pickSpecies(std::mt19937_64& rng) {
+    return species.size() == 1 ? species[0] : species[static_cast<std::size_t>(speciesPick(rng))];
+  }
+  double density(const BuildContext& context, int s) const { return context.species[s].density; }
+
+  Vec3 randomPart(std::mt19937_64& rng) const {
+    if (randomVelocity <= 0) return Vec3::Zero();
+    std::uniform_real_distribution<double> u(-randomVelocity, randomVelocity);
+    const double x = u(rng), y = u(rng), z = u(rng);
+    return {x, y, z};
+  }
 
   // Gives particles [first, end) their velocities: the mean velocity plus a zero-mean random part.
   void assignVelocities(ParticleStore& particles, std::size_t first, std::mt19937_64& rng) const {
     const std::size_t n = particles.owned() - first;
     if (n == 0) return;
-    std::uniform_real_distribution<double> u(-randomVelocity, randomVelocity);
     Vec3 mean = Vec3::Zero();
     for (std::size_t i = first; i < particles.owned(); ++i) {
-      particles.velocity[i] = randomVelocity > 0 ? Vec3(u(rng), u(rng), u(rng)) : Vec3::Zero();
+      particles.velocity[i] = randomPart(rng);
       mean += particles.velocity[i];
     }
     mean /= static_cast<double>(n);
@@ -67,6 +79,26 @@ struct Common {
       particles.velocity[i] += velocity - (n > 1 ? mean : Vec3::Zero());
   }
 };
+
+// The separation of two points, across periodic faces by the nearest image.
+Vec3 separation(const Vec3& a, const Vec3& b, const Topology& topology, const Box& domain) {
+  Vec3 d = a - b;
+  const Vec3 period = domain.size();
+  for (int ax = 0; ax < 3; ++ax)
+    if (topology.periodic[static_cast<std::size_t>(ax)]) d[ax] -= period[ax] * std::round(d[ax] / period[ax]);
+  return d;
+}
+
+// A uniformly random centre for a sphere of radius r inside the region (wholly, except across periodic faces).
+Vec3 randomCentre(const Box& region, double r, const Topology& topology, std::mt19937_64& rng) {
+  Vec3 x;
+  for (int a = 0; a < 3; ++a) {
+    const bool periodic = topology.periodic[static_cast<std::size_t>(a)];
+    const double lo = region.min[a] + (periodic ? 0 : r), hi = region.max[a] - (periodic ? 0 : r);
+    x[a] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(rng) : 0.5 * (lo + hi);
+  }
+  return x;
+}
 
 class SingleParticle final : public Inserter {
  public:
@@ -87,7 +119,7 @@ class SingleParticle final : public Inserter {
 class LatticeInserter final : public Inserter {
  public:
   LatticeInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(readBox(p)), spacing_(p.real("spacing")), fcc_(p.string("arrangement") == "fcc") {
+      : common_(p, context), region_(readBox(p, "region")), spacing_(p.real("spacing")), fcc_(p.string("arrangement") == "fcc") {
     if (spacing_ < 2 * common_.radius->largest())
       throw CaseError(p.whereOf("spacing"), "lattice spacing " + formatNumber(spacing_) +
                                                 " m is smaller than the largest particle diameter " +
@@ -107,7 +139,8 @@ class LatticeInserter final : public Inserter {
         for (int i = 0; i < count(0); ++i)
           for (const auto& b : basis) {
             const Vec3 x = region_.min + cell * (Vec3(i, j, k) + b);
-            particles.addOwned(x, Vec3::Zero(), common_.radius->sample(context.rng), common_.density, common_.species);
+            const int sp = common_.pickSpecies(context.rng);
+            particles.addOwned(x, Vec3::Zero(), common_.radius->sample(context.rng), common_.density(context, sp), sp);
           }
     if (particles.owned() == first)
       throw CaseError(common_.where, "the lattice region is smaller than one lattice cell: no particle was inserted");
@@ -124,7 +157,7 @@ class LatticeInserter final : public Inserter {
 class RandomBoxInserter final : public Inserter {
  public:
   RandomBoxInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(readBox(p)), count_(p.integer("count")), attempts_(p.integer("max_attempts")) {}
+      : common_(p, context), region_(readBox(p, "region")), count_(p.integer("count")), attempts_(p.integer("max_attempts")) {}
 
   void insert(ParticleStore& particles, BuildContext& context) override {
     const std::size_t first = particles.owned();
@@ -138,23 +171,15 @@ class RandomBoxInserter final : public Inserter {
     for (std::size_t i = 0; i < particles.owned(); ++i)
       grid[key(cellOf(particles.position[i], 0), cellOf(particles.position[i], 1), cellOf(particles.position[i], 2))]
           .push_back(i);
-    const Vec3 period = context.domain.size();
-    auto separation = [&](const Vec3& a, const Vec3& b) {
-      Vec3 d = a - b;
-      for (int ax = 0; ax < 3; ++ax)
-        if (context.topology.periodic[static_cast<std::size_t>(ax)]) d[ax] -= period[ax] * std::round(d[ax] / period[ax]);
-      return d.norm();
+    auto distance = [&](const Vec3& a, const Vec3& b) {
+      return separation(a, b, context.topology, context.domain).norm();
     };
     for (long long n = 0; n < count_; ++n) {
       const double r = common_.radius->sample(context.rng);
+      const int sp = common_.pickSpecies(context.rng);
       bool placed = false;
       for (long long attempt = 0; attempt < attempts_ && !placed; ++attempt) {
-        Vec3 x;
-        for (int a = 0; a < 3; ++a) {
-          const bool periodic = context.topology.periodic[static_cast<std::size_t>(a)];
-          const double lo = region_.min[a] + (periodic ? 0 : r), hi = region_.max[a] - (periodic ? 0 : r);
-          x[a] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(context.rng) : 0.5 * (lo + hi);
-        }
+        const Vec3 x = randomCentre(region_, r, context.topology, context.rng);
         bool free = true;
         const long long ci = cellOf(x, 0), cj = cellOf(x, 1), ck = cellOf(x, 2);
         for (long long i = ci - 1; i <= ci + 1 && free; ++i)
@@ -163,7 +188,7 @@ class RandomBoxInserter final : public Inserter {
               const auto it = grid.find(key(i, j, k));
               if (it == grid.end()) continue;
               for (std::size_t q : it->second)
-                if (separation(x, particles.position[q]) < r + particles.radius[q]) {
+                if (distance(x, particles.position[q]) < r + particles.radius[q]) {
                   free = false;
                   break;
                 }
@@ -171,10 +196,10 @@ class RandomBoxInserter final : public Inserter {
         // Periodic images can be far away in cell coordinates; check them exhaustively (rare: near faces only).
         if (free && (context.topology.periodic[0] || context.topology.periodic[1] || context.topology.periodic[2])) {
           for (std::size_t q = 0; q < particles.owned() && free; ++q)
-            if (separation(x, particles.position[q]) < r + particles.radius[q]) free = false;
+            if (distance(x, particles.position[q]) < r + particles.radius[q]) free = false;
         }
         if (!free) continue;
-        const auto i = particles.addOwned(x, Vec3::Zero(), r, common_.density, common_.species);
+        const auto i = particles.addOwned(x, Vec3::Zero(), r, common_.density(context, sp), sp);
         grid[key(ci, cj, ck)].push_back(i);
         placed = true;
       }
@@ -190,6 +215,80 @@ class RandomBoxInserter final : public Inserter {
   Common common_;
   Box region_;
   long long count_, attempts_;
+};
+
+// Insertion during the run: particles appear at random free positions in a box at a rate (number or mass
+// per second, a muParser expression of t). What could not be placed in a step (no room) is owed and tried
+// again in the next steps.
+class RateBoxInserter final : public Inserter {
+ public:
+  RateBoxInserter(const Params& p, BuildContext& context)
+      : common_(p, context), region_(readBox(p, "region")), massRate_(p.has("mass_rate")),
+        rate_(massRate_ ? p.function("mass_rate") : p.function("rate")), start_(p.real("start")),
+        stop_(p.has("stop") ? p.real("stop") : context.endTime), attempts_(p.integer("max_attempts")),
+        topology_(context.topology), domain_(context.domain) {
+    for (int sp : common_.species) densities_.push_back(context.species[sp].density);
+  }
+
+  void insert(ParticleStore&, BuildContext&) override {}
+  bool actsDuringRun() const override { return true; }
+  double largestRadius() const override { return common_.radius->largest(); }
+  double smallestRadius() const override { return common_.radius->smallest(); }
+  std::vector<int> runTimeSpecies() const override { return common_.species; }
+
+  std::size_t duringRun(ParticleStore& particles, double t, double dt, std::mt19937_64& rng) override {
+    if (t + dt <= start_ || t >= stop_) return 0;
+    owed_ += std::max(0.0, rate_(t + 0.5 * dt)) * dt;
+    std::size_t added = 0;
+    for (;;) {
+      if (nextRadius_ < 0) {
+        nextRadius_ = common_.radius->sample(rng);
+        nextSpecies_ = common_.pickSpecies(rng);
+      }
+      const double density = densities_[indexOf(nextSpecies_)];
+      const double need = massRate_ ? density * 4.0 / 3.0 * std::numbers::pi * std::pow(nextRadius_, 3) : 1.0;
+      if (owed_ < need) break;
+      Vec3 x;
+      if (!findFreeSpot(particles, nextRadius_, rng, x)) break;  // full for now
+      const auto i = particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density, nextSpecies_);
+      (void)i;
+      owed_ -= need;
+      nextRadius_ = -1;
+      ++added;
+    }
+    return added;
+  }
+
+ private:
+  std::size_t indexOf(int sp) const {
+    for (std::size_t k = 0; k < common_.species.size(); ++k)
+      if (common_.species[k] == sp) return k;
+    return 0;
+  }
+  // Brute force over the particles: insertion places a few particles per step, each costing O(N).
+  bool findFreeSpot(const ParticleStore& particles, double r, std::mt19937_64& rng, Vec3& x) const {
+    for (long long attempt = 0; attempt < attempts_; ++attempt) {
+      x = randomCentre(region_, r, topology_, rng);
+      bool free = true;
+      for (std::size_t q = 0; q < particles.owned() && free; ++q)
+        free = separation(x, particles.position[q], topology_, domain_).norm() >= r + particles.radius[q];
+      if (free) return true;
+    }
+    return false;
+  }
+
+  Common common_;
+  Box region_;
+  bool massRate_;
+  TimeFunction rate_;
+  double start_, stop_;
+  long long attempts_;
+  Topology topology_;
+  Box domain_;
+  std::vector<double> densities_;
+  double owed_ = 0;
+  double nextRadius_ = -1;
+  int nextSpecies_ = 0;
 };
 
 }  // namespace
@@ -225,6 +324,23 @@ void registerInserters(Catalog& catalog) {
     s.integer("max_attempts", "random trials per particle before giving up").byDefault("1000").in(Range::atLeast(1));
     Factory<Inserter>::add(catalog, "insertion", std::move(s), [](const Params& p, BuildContext& c) {
       return std::make_unique<RandomBoxInserter>(p, c);
+    });
+  }
+  {
+    Spec s("rate_box", "particles inserted during the run at random free positions in a box, at a rate");
+    commonKeys(s);
+    s.section("region", boxSpec(), "the box the particles appear in");
+    s.function("rate", Dimension::Rate(), "particles per second (or give 'mass_rate')").optional().in(Range::nonNegative());
+    s.function("mass_rate", Dimension::Mass() * Dimension::Time().pow(-1), "kilograms per second (instead of 'rate')")
+        .optional()
+        .in(Range::nonNegative());
+    s.real("start", Dimension::Time(), "when insertion starts").byDefault("0").in(Range::nonNegative());
+    s.real("stop", Dimension::Time(), "when insertion stops (default: the end of the run)").optional().in(Range::positive());
+    s.integer("max_attempts", "random trials per particle and step before waiting for room").byDefault("100").in(Range::atLeast(1));
+    Factory<Inserter>::add(catalog, "insertion", std::move(s), [](const Params& p, BuildContext& c) {
+      if (p.has("rate") == p.has("mass_rate"))
+        throw CaseError(p.where, "give either 'rate' (particles per second) or 'mass_rate' (kg per second)");
+      return std::make_unique<RateBoxInserter>(p, c);
     });
   }
 }

@@ -5,6 +5,12 @@
 
 namespace dpm {
 
+int LinkedCells::clampedCell(double coordinate, int axis) const {
+  const int dims[3] = {nx_, ny_, nz_};
+  const double scaled = (coordinate - origin_[axis]) * inverseWidth_[axis];
+  return scaled > 0 ? static_cast<int>(std::min(scaled, static_cast<double>(dims[axis] - 1))) : 0;  // NaN -> 0
+}
+
 void LinkedCells::build(const std::vector<Vec3>& positions, double range) {
   const std::size_t n = positions.size();
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
@@ -37,10 +43,7 @@ void LinkedCells::build(const std::vector<Vec3>& positions, double range) {
   cellStart_.assign(static_cast<std::size_t>(cellCount()) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
-    for (int a = 0; a < 3; ++a) {
-      const double scaled = (positions[i][a] - origin_[a]) * inverseWidth_[a];
-      c[a] = scaled > 0 ? static_cast<int>(std::min(scaled, static_cast<double>(*dims[a] - 1))) : 0;  // NaN -> 0
-    }
+    for (int a = 0; a < 3; ++a) c[a] = clampedCell(positions[i][a], a);
     cellOf[i] = cellIndex(c[0], c[1], c[2]);
     ++cellStart_[static_cast<std::size_t>(cellOf[i]) + 1];
   }

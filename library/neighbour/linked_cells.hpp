@@ -1,6 +1,7 @@
 #pragma once
 // Linked cells: bins particles (owned and ghosts) into cubic cells at least as wide as the largest
 // interaction range, then visits each pair of particles in the same or adjacent cells once.
+#include <algorithm>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -16,10 +17,15 @@ class LinkedCells {
   template <class Visit>
   void forEachPair(Visit&& visit) const;
 
+  // Calls visit(j) for every particle j in the cell of x and its 26 neighbours (x may lie outside the grid).
+  template <class Visit>
+  void forEachNear(const Vec3& x, Visit&& visit) const;
+
   int cellCount() const { return nx_ * ny_ * nz_; }
 
  private:
   int cellIndex(int x, int y, int z) const { return x + nx_ * (y + ny_ * z); }
+  int clampedCell(double coordinate, int axis) const;
   Vec3 origin_ = Vec3::Zero();
   double inverseWidth_[3] = {0, 0, 0};
   int nx_ = 1, ny_ = 1, nz_ = 1;
@@ -47,6 +53,18 @@ void LinkedCells::forEachPair(Visit&& visit) const {
           for (int a = begin; a < end; ++a)
             for (int b = cellStart_[d]; b < cellStart_[d + 1]; ++b) visit(sorted_[a], sorted_[b]);
         }
+      }
+}
+
+template <class Visit>
+void LinkedCells::forEachNear(const Vec3& x, Visit&& visit) const {
+  if (sorted_.empty()) return;
+  const int cx = clampedCell(x.x(), 0), cy = clampedCell(x.y(), 1), cz = clampedCell(x.z(), 2);
+  for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, nz_ - 1); ++z)
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y)
+      for (int xx = std::max(cx - 1, 0); xx <= std::min(cx + 1, nx_ - 1); ++xx) {
+        const int c = cellIndex(xx, y, z);
+        for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) visit(sorted_[k]);
       }
 }
 

@@ -27,5 +27,6 @@ template const TimeFunction& Params::get<TimeFunction>(const std::string&) const
 template const TimeVector& Params::get<TimeVector>(const std::string&) const;
 template const std::vector<std::string>& Params::get<std::vector<std::string>>(const std::string&) const;
 template const ParamsList& Params::get<ParamsList>(const std::string&) const;
+template const std::vector<double>& Params::get<std::vector<double>>(const std::string&) const;
 
 }  // namespace dpm

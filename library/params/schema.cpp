@@ -52,6 +52,13 @@ json valueSchema(const ParamSpec& p) {
       s = vectorSchema(numberSchema(component));
       break;
     }
+    case ParamType::RealList: {
+      ParamSpec item;
+      item.dimension = p.dimension;
+      item.range = p.range;
+      s = {{"anyOf", {{{"type", "array"}, {"items", numberSchema(item)}, {"minItems", 1}}, {{"type", "string"}}}}};
+      break;
+    }
     case ParamType::RealFunction: s = {{"type", {"number", "string"}}}; break;
     case ParamType::VectorFunction: s = vectorSchema({{"type", {"number", "string"}}}); break;
     case ParamType::ReferenceList: {

@@ -32,6 +32,7 @@ std::string ParamSpec::typeName() const {
       return s;
     }();
     case ParamType::Vector3: return "3-vector" + unit;
+    case ParamType::RealList: return "list of numbers" + unit;
     case ParamType::RealFunction: return "number or expression in t" + unit;
     case ParamType::VectorFunction: return "3-vector of numbers or expressions in t" + unit;
     case ParamType::Name: return "name (unique " + nameSpace + " name)";
@@ -87,6 +88,11 @@ ParamSpec& Spec::choice(std::string name, std::vector<std::string> choices, std:
 }
 ParamSpec& Spec::vector(std::string name, Dimension d, std::string doc) {
   auto& p = add(std::move(name), ParamType::Vector3, std::move(doc));
+  p.dimension = d;
+  return p;
+}
+ParamSpec& Spec::reals(std::string name, Dimension d, std::string doc) {
+  auto& p = add(std::move(name), ParamType::RealList, std::move(doc));
   p.dimension = d;
   return p;
 }

@@ -297,6 +297,23 @@ class Validator {
         out.set(p.name, v, at);
         return;
       }
+      case ParamType::RealList: {
+        std::vector<Node> parts = n.isSequence() ? n.items : (n.isScalar() ? splitScalar(n) : std::vector<Node>{});
+        if (parts.empty()) {
+          diag_.error(n.where, "'" + p.name + "' in " + context + " must be a non-empty list of numbers, got " +
+                                   n.kindName());
+          return;
+        }
+        std::vector<double> values;
+        for (const auto& part : parts) {
+          if (!scalar(part, p, context, "a list of numbers")) return;
+          const auto v = number(part, p, context, true);
+          if (!v) return;
+          values.push_back(*v);
+        }
+        out.set(p.name, values, at);
+        return;
+      }
       case ParamType::RealFunction:
         if (!scalar(n, p, context, "a number or an expression in t")) return;
         if (auto f = function(n, p, context)) out.set(p.name, *f, at);

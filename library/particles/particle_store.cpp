@@ -41,6 +41,26 @@ std::size_t ParticleStore::addOwned(const Vec3& x, const Vec3& v, double r, doub
 
 void ParticleStore::clearGhosts() { resize(owned_); }
 
+void ParticleStore::removeOwned(std::size_t i) {
+  if (size() != owned_) throw std::logic_error("removeOwned called while ghosts are present");
+  const std::size_t last = owned_ - 1;
+  if (i != last) {
+    position[i] = position[last];
+    velocity[i] = velocity[last];
+    angularVelocity[i] = angularVelocity[last];
+    force[i] = force[last];
+    torque[i] = torque[last];
+    radius[i] = radius[last];
+    invMass[i] = invMass[last];
+    invInertia[i] = invInertia[last];
+    species[i] = species[last];
+    id[i] = id[last];
+    origin[i] = origin[last];
+  }
+  owned_ = last;
+  resize(owned_);
+}
+
 std::size_t ParticleStore::addImage(std::size_t of, const Vec3& shift) {
   const std::size_t g = size();
   resize(g + 1);

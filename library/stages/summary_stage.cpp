@@ -30,6 +30,8 @@ class FinalStateStage final : public Stage {
                               {"steps", s.steps()},
                               {"particles", p.owned()},
                               {"contacts", s.contactCount()},
+                              {"inserted_during_run", s.inserted()},
+                              {"removed_during_run", s.removed()},
                               {"kinetic_energy", s.kineticEnergy()},
                               {"translational_energy", s.translationalEnergy()},
                               {"rotational_energy", s.rotationalEnergy()},

@@ -94,3 +94,31 @@ particles:
   // At dt = t_c/1000 the discretisation error in e is below 1e-3 (it is about 1% at t_c/50).
   EXPECT_NEAR(measured, expected, 1e-3);
 }
+
+TEST(EnginePhysics, HierarchicalGridAndLinkedCellsGiveTheSameForces) {
+  // A bidisperse periodic packing (size ratio 5) compressed enough to have many contacts.
+  auto text = [](const std::string& search) {
+    return "simulation: {end_time: 1, time_step: 1e-6, neighbour_search: " + search +
+           ", domain: {min: [0, 0, 0], max: [6 mm, 6 mm, 6 mm]}}\n"
+           "species: [{name: g, density: 2500}]\n"
+           "contact_laws: [{normal: {type: linear_spring_dashpot, stiffness: 1000}, "
+           "tangential: {type: linear_coulomb, stiffness: 300, friction: 0.5}}]\n"
+           "particles:\n"
+           "  - {type: random_box, species: g, count: 8, radius: 1 mm, region: {min: [0, 0, 0], max: [6 mm, 6 mm, 6 mm]}}\n"
+           "  - {type: random_box, species: g, count: 600, radius: 0.2 mm, random_velocity: 0.5, "
+           "region: {min: [0, 0, 0], max: [6 mm, 6 mm, 6 mm]}}\n"
+           "boundaries: [{type: periodic, axis: x}, {type: periodic, axis: y}, {type: periodic, axis: z}]\n";
+  };
+  RunPlan cells = test::planFromYaml("search_cells", text("linked_cells"));
+  RunPlan grid = test::planFromYaml("search_grid", text("hierarchical_grid"));
+  for (int i = 0; i < 2000; ++i) {
+    cells.simulation->step();
+    grid.simulation->step();
+  }
+  ASSERT_GT(cells.simulation->contactCount(), 5u) << "the test must exercise contacts";
+  EXPECT_EQ(cells.simulation->contactCount(), grid.simulation->contactCount());
+  const auto& a = cells.simulation->particles();
+  const auto& b = grid.simulation->particles();
+  for (std::size_t i = 0; i < a.owned(); ++i)  // the same sums in another order: round-off only
+    ASSERT_LT((a.position[i] - b.position[i]).norm(), 1e-12) << "particle " << a.id[i];
+}

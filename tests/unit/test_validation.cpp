@@ -54,7 +54,7 @@ TEST(Validation, UnknownKeySuggestsTheClosestOne) {
 
 TEST(Validation, UnknownTypeListsTheValidTypes) {
   const std::string e = errorsOf(kValid + "boundaries:\n  - {type: periodc, axis: x}\n");
-  EXPECT_NE(e.find("unknown boundary type 'periodc'; did you mean 'periodic'? (valid boundary types: 'periodic')"),
+  EXPECT_NE(e.find("unknown boundary type 'periodc'; did you mean 'periodic'? (valid boundary types: 'delete_box', 'periodic')"),
             std::string::npos)
       << e;
 }

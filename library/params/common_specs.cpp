@@ -1,0 +1,21 @@
+#include "params/common_specs.hpp"
+
+#include "core/diagnostics.hpp"
+
+namespace dpm {
+
+Spec boxSpec() {
+  Spec s("box", "an axis-aligned box");
+  s.vector("min", Dimension::Length(), "lower corner");
+  s.vector("max", Dimension::Length(), "upper corner");
+  return s;
+}
+
+Box readBox(const Params& p, const std::string& key) {
+  const Params& b = p.section(key);
+  if ((b.vector("max").array() <= b.vector("min").array()).any())
+    throw CaseError(b.whereOf("max"), "'max' of '" + key + "' must be above 'min' in every axis");
+  return {b.vector("min"), b.vector("max")};
+}
+
+}  // namespace dpm

@@ -1,0 +1,13 @@
+#pragma once
+// Spec pieces that several components share, declared once.
+#include "core/box.hpp"
+#include "params/params.hpp"
+#include "params/spec.hpp"
+
+namespace dpm {
+
+Spec boxSpec();                                       // {min, max}
+// The box of section `key`; throws CaseError when max is not above min in every axis.
+Box readBox(const Params& p, const std::string& key);
+
+}  // namespace dpm
