@@ -28,5 +28,6 @@ template const TimeVector& Params::get<TimeVector>(const std::string&) const;
 template const std::vector<std::string>& Params::get<std::vector<std::string>>(const std::string&) const;
 template const ParamsList& Params::get<ParamsList>(const std::string&) const;
 template const std::vector<double>& Params::get<std::vector<double>>(const std::string&) const;
+template const std::vector<Vec3>& Params::get<std::vector<Vec3>>(const std::string&) const;
 
 }  // namespace dpm

@@ -19,7 +19,7 @@ using ParamsList = std::vector<Params>;
 class Params {
  public:
   using Value = std::variant<double, long long, bool, std::string, Vec3, TimeFunction, TimeVector,
-                             std::vector<std::string>, ParamsList, std::vector<double>>;
+                             std::vector<std::string>, ParamsList, std::vector<double>, std::vector<Vec3>>;
 
   std::string type;       // the component type, for components
   SourceLocation where;   // the map this came from
@@ -43,6 +43,7 @@ class Params {
   }
   const ParamsList& list(const std::string& key) const { return get<ParamsList>(key); }
   const std::vector<double>& reals(const std::string& key) const { return get<std::vector<double>>(key); }
+  const std::vector<Vec3>& vectors(const std::string& key) const { return get<std::vector<Vec3>>(key); }
   const Params& section(const std::string& key) const { return list(key).at(0); }
 
  private:

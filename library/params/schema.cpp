@@ -59,6 +59,12 @@ json valueSchema(const ParamSpec& p) {
       s = {{"anyOf", {{{"type", "array"}, {"items", numberSchema(item)}, {"minItems", 1}}, {{"type", "string"}}}}};
       break;
     }
+    case ParamType::VectorList: {
+      ParamSpec component;
+      component.dimension = p.dimension;
+      s = {{"type", "array"}, {"items", vectorSchema(numberSchema(component))}, {"minItems", 1}};
+      break;
+    }
     case ParamType::RealFunction: s = {{"type", {"number", "string"}}}; break;
     case ParamType::VectorFunction: s = vectorSchema({{"type", {"number", "string"}}}); break;
     case ParamType::ReferenceList: {

@@ -33,6 +33,7 @@ std::string ParamSpec::typeName() const {
     }();
     case ParamType::Vector3: return "3-vector" + unit;
     case ParamType::RealList: return "list of numbers" + unit;
+    case ParamType::VectorList: return "list of 3-vectors" + unit;
     case ParamType::RealFunction: return "number or expression in t" + unit;
     case ParamType::VectorFunction: return "3-vector of numbers or expressions in t" + unit;
     case ParamType::Name: return "name (unique " + nameSpace + " name)";
@@ -93,6 +94,11 @@ ParamSpec& Spec::vector(std::string name, Dimension d, std::string doc) {
 }
 ParamSpec& Spec::reals(std::string name, Dimension d, std::string doc) {
   auto& p = add(std::move(name), ParamType::RealList, std::move(doc));
+  p.dimension = d;
+  return p;
+}
+ParamSpec& Spec::vectors(std::string name, Dimension d, std::string doc) {
+  auto& p = add(std::move(name), ParamType::VectorList, std::move(doc));
   p.dimension = d;
   return p;
 }

@@ -21,6 +21,7 @@ enum class ParamType {
   Choice,          // one of a fixed list of words
   Vector3,         // three numbers
   RealList,        // a list of numbers, each optionally with a unit of the declared dimension
+  VectorList,      // a list of 3-vectors
   RealFunction,    // a number or a muParser expression in t
   VectorFunction,  // three numbers or expressions in t
   Name,            // defines a name in a namespace (e.g. a species), must be unique
@@ -107,6 +108,7 @@ class Spec {
   ParamSpec& choice(std::string name, std::vector<std::string> choices, std::string doc);
   ParamSpec& vector(std::string name, Dimension d, std::string doc);
   ParamSpec& reals(std::string name, Dimension d, std::string doc);
+  ParamSpec& vectors(std::string name, Dimension d, std::string doc);
   ParamSpec& function(std::string name, Dimension d, std::string doc);
   ParamSpec& vectorFunction(std::string name, Dimension d, std::string doc);
   ParamSpec& defines(std::string name, std::string nameSpace, std::string doc);

@@ -230,6 +230,18 @@ class Validator {
     return parts;
   }
 
+  std::optional<Vec3> vector(const Node& n, const ParamSpec& p, const std::string& context) {
+    const auto parts = threeScalars(n, p, context);
+    if (!parts) return std::nullopt;
+    Vec3 v;
+    for (int i = 0; i < 3; ++i) {
+      const auto c = number((*parts)[i], p, context, true);
+      if (!c) return std::nullopt;
+      v[i] = *c;
+    }
+    return v;
+  }
+
   void value(const Node& n, const ParamSpec& p, const std::string& context, Params& out) {
     const SourceLocation at = n.where;
     switch (p.type) {
@@ -285,16 +297,22 @@ class Validator {
                                    quotedList(p.choices) + ")");
         return;
       }
-      case ParamType::Vector3: {
-        const auto parts = threeScalars(n, p, context);
-        if (!parts) return;
-        Vec3 v;
-        for (int i = 0; i < 3; ++i) {
-          const auto c = number((*parts)[i], p, context, true);
-          if (!c) return;
-          v[i] = *c;
+      case ParamType::Vector3:
+        if (const auto v = vector(n, p, context)) out.set(p.name, *v, at);
+        return;
+      case ParamType::VectorList: {
+        if (!n.isSequence() || n.items.empty()) {
+          diag_.error(n.where, "'" + p.name + "' in " + context + " must be a non-empty list of 3-vectors, got " +
+                                   n.kindName());
+          return;
         }
-        out.set(p.name, v, at);
+        std::vector<Vec3> values;
+        for (const auto& item : n.items) {
+          const auto v = vector(item, p, context);
+          if (!v) return;
+          values.push_back(*v);
+        }
+        out.set(p.name, values, at);
         return;
       }
       case ParamType::RealList: {

@@ -5,7 +5,7 @@
 <!-- expect: many_errors_reported_together.xml:15:46: error: unknown key 'colour' in 'species' item 1; valid keys: 'name', 'density' -->
 <!-- expect: many_errors_reported_together.xml:18:48: error: unknown key 'stifness' in normal_force 'linear_spring_dashpot'; did you mean 'stiffness'? -->
 <!-- expect: many_errors_reported_together.xml:21:79: error: 'radius' in insertion 'particle': the unit of '2 kg' is kg, but 'radius' expects m -->
-<!-- expect: many_errors_reported_together.xml:24:17: error: unknown wall type 'plan'; did you mean 'plane'? (valid wall types: 'cylinder', 'mesh', 'plane') -->
+<!-- expect: many_errors_reported_together.xml:24:17: error: unknown wall type 'plan'; did you mean 'plane'? (valid wall types: 'axisymmetric', 'cylinder', 'intersection', 'mesh', 'plane', 'polygon') -->
 <!-- expect: many_errors_reported_together.xml:21:36: error: 'species' refers to undefined species 'glas'; did you mean 'glass'? (defined species: 'glass') -->
 <case>
   <simulation end_time="-1 s" gravity="0 0">

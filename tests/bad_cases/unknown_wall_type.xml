@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- An unknown component type: wall type 'plain' for 'plane'; the message lists the valid wall types. -->
-<!-- expect: unknown_wall_type.xml:18:17: error: unknown wall type 'plain'; did you mean 'plane'? (valid wall types: 'cylinder', 'mesh', 'plane') -->
+<!-- expect: unknown_wall_type.xml:18:17: error: unknown wall type 'plain'; did you mean 'plane'? (valid wall types: 'axisymmetric', 'cylinder', 'intersection', 'mesh', 'plane', 'polygon') -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

@@ -85,13 +85,13 @@ TEST(PlaneWall, WallOnAFaceOfTheViewIsThatFace) {
 namespace {
 // A case with one wall, built through the registry, so that the spec and factory are tested too.
 RunPlan withWall(const std::string& name, const std::string& wall, const std::string& extraFile = "",
-                 const std::string& extraText = "") {
+                 const std::string& extraText = "", const std::string& particleAt = "[0.5, 0.5, 0.5]") {
   const auto dir = test::scratchDir(name);
   if (!extraFile.empty()) std::ofstream(dir / extraFile) << extraText;
   const std::string yaml = "simulation: {end_time: 1, time_step: 1e-6, domain: {min: [-1, -1, -1], max: [1, 1, 1]}}\n"
                            "species: [{name: s, density: 1000}]\n"
                            "contact_laws: [{normal: {type: linear_spring_dashpot, stiffness: 100}}]\n"
-                           "particles: [{type: particle, species: s, radius: 0.01, position: [0.5, 0.5, 0.5]}]\n"
+                           "particles: [{type: particle, species: s, radius: 0.01, position: " + particleAt + "}]\n"
                            "walls: [" + wall + "]\n";
   std::ofstream(dir / (name + ".yaml")) << yaml;
   return buildRun(loadCase((dir / (name + ".yaml")).string()));
@@ -152,4 +152,58 @@ TEST(MeshWall, MissingFileIsACaseError) {
   } catch (const CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open the mesh file"), std::string::npos) << e.what();
   }
+}
+
+TEST(PolygonWall, FiniteSquareTouchedFromBothSidesAndAtItsEdge) {
+  RunPlan plan = withWall("polygon", "{type: polygon, species: s, corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]}");
+  const Wall& plate = *plan.simulation->walls()[0];
+  auto c = contactsOf(plate, Vec3(0.5, 0.5, -0.02), 0.05);
+  ASSERT_EQ(c.size(), 1u);  // the diagonal of the fan is shared: one contact
+  EXPECT_NEAR(c[0].distance, 0.02, 1e-15);
+  EXPECT_NEAR((c[0].normal - Vec3(0, 0, -1)).norm(), 0, 1e-12);
+  c = contactsOf(plate, Vec3(1.03, 0.5, 0.04), 0.1);  // beyond the edge x = 1
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.05, 1e-12);
+  EXPECT_TRUE(contactsOf(plate, Vec3(1.2, 0.5, 0.0), 0.1).empty());  // off the plate: no contact
+}
+
+TEST(AxisymmetricWall, ConeDistanceAndNormal) {
+  // A cone narrowing from radius 0.5 at z = 1 to 0 at z = 0 (half angle 26.57 deg).
+  RunPlan plan = withWall("cone", "{type: axisymmetric, species: s, point: [0, 0, 0], axis: [0, 0, 1], "
+                                  "radii: [0, 0.5], heights: [0, 1]}");
+  const Wall& cone = *plan.simulation->walls()[0];
+  const Vec3 x(0.0, 0.3, 0.4);  // inside the cone, near the surface
+  const Vec3 along = Vec3(0, 0.5, 1).normalized();  // profile direction in the (y, z) half-plane
+  const Vec3 inward(0, along.z(), -along.y());       // normal to the profile, towards the axis side
+  const double expected = std::abs((x - Vec3::Zero()).dot(inward));
+  auto c = contactsOf(cone, x, 0.2);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, expected, 1e-12);
+  EXPECT_NEAR((c[0].normal - (x.dot(inward) > 0 ? inward : Vec3(-inward))).norm(), 0, 1e-12);
+  // Rotational symmetry: the same distance at another azimuth.
+  c = contactsOf(cone, Vec3(0.3, 0, 0.4), 0.2);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, expected, 1e-12);
+}
+
+TEST(IntersectionWall, UnitCubeFaceEdgeAndCorner) {
+  RunPlan plan = withWall("cube", "{type: intersection, species: s, faces: ["
+                                  "{point: [0, 0, 0], normal: [-1, 0, 0]}, {point: [1, 0, 0], normal: [1, 0, 0]},"
+                                  "{point: [0, 0, 0], normal: [0, -1, 0]}, {point: [0, 1, 0], normal: [0, 1, 0]},"
+                                  "{point: [0, 0, 0], normal: [0, 0, -1]}, {point: [0, 0, 1], normal: [0, 0, 1]}]}",
+                          "", "", "[-0.5, -0.5, -0.5]");
+  const Wall& cube = *plan.simulation->walls()[0];
+  auto c = contactsOf(cube, Vec3(0.5, 0.5, 1.1), 0.2);  // above the top face
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.1, 1e-12);
+  EXPECT_NEAR((c[0].normal - Vec3(0, 0, 1)).norm(), 0, 1e-12);
+  c = contactsOf(cube, Vec3(1.1, 0.5, 1.1), 0.2);  // beside the edge x = 1, z = 1: Euclidean distance
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.1 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR((c[0].normal - Vec3(1, 0, 1).normalized()).norm(), 0, 1e-12);
+  c = contactsOf(cube, Vec3(1.1, 1.1, 1.1), 0.2);  // beyond the corner
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.1 * std::sqrt(3.0), 1e-12);
+  EXPECT_TRUE(contactsOf(cube, Vec3(1.15, 1.15, 1.15), 0.2).empty());  // within 0.2 of each plane, not of the cube
+  EXPECT_EQ(cube.surface(Box{Vec3(-1, -1, -1), Vec3(2, 2, 2)}).polygons.size(), 6u);
 }

@@ -1,0 +1,149 @@
+// Wall 'intersection': a convex solid, the intersection of half-spaces (boxes, wedges, prisms, the blocks
+// hoppers and funnels are built from); particles are outside it. The closest point is exact: it lies on a
+// face, an edge (two planes) or a corner (three planes), and the nearest feasible one of those is taken.
+#include <Eigen/Dense>
+
+#include <bit>
+#include <limits>
+
+#include "core/diagnostics.hpp"
+#include "engine/build_context.hpp"
+#include "registry/factory.hpp"
+#include "walls/wall.hpp"
+
+namespace dpm {
+namespace {
+
+struct HalfSpace {
+  Vec3 normal;    // outward, unit
+  double offset;  // normal . x <= offset inside
+};
+
+class IntersectionWall final : public Wall {
+ public:
+  IntersectionWall(int species, std::vector<HalfSpace> planes, const Vec3& reference, double scale, WallMotion motion)
+      : Wall(species, reference, std::move(motion)), planes_(std::move(planes)), tolerance_(1e-12 * scale) {
+    for (auto& h : planes_) h.offset -= h.normal.dot(reference);  // body frame
+  }
+
+  SurfaceMesh surface(const Box& view) const override {
+    // Each face: the corners (three-plane points) that lie on it and inside all others, ordered by angle.
+    SurfaceMesh mesh;
+    const std::size_t n = planes_.size();
+    std::vector<Vec3> corners;
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b)
+        for (std::size_t c = b + 1; c < n; ++c) {
+          Eigen::Matrix3d m;
+          m << planes_[a].normal.transpose(), planes_[b].normal.transpose(), planes_[c].normal.transpose();
+          if (std::abs(m.determinant()) < 1e-12) continue;
+          const Vec3 q = m.inverse() * Vec3(planes_[a].offset, planes_[b].offset, planes_[c].offset);
+          if (inside(q)) corners.push_back(q);
+        }
+    for (std::size_t f = 0; f < n; ++f) {
+      std::vector<Vec3> face;
+      for (const auto& q : corners)
+        if (std::abs(planes_[f].normal.dot(q) - planes_[f].offset) <= 1e3 * tolerance_ + 1e-12) face.push_back(q);
+      if (face.size() < 3) continue;  // an unbounded face: not drawn
+      Vec3 centre = Vec3::Zero();
+      for (const auto& q : face) centre += q;
+      centre /= static_cast<double>(face.size());
+      const Vec3 u = planes_[f].normal.unitOrthogonal(), w = planes_[f].normal.cross(u);
+      std::sort(face.begin(), face.end(), [&](const Vec3& p, const Vec3& q) {
+        return std::atan2((p - centre).dot(w), (p - centre).dot(u)) < std::atan2((q - centre).dot(w), (q - centre).dot(u));
+      });
+      std::vector<int> polygon;
+      for (const auto& q : face) {
+        polygon.push_back(static_cast<int>(mesh.points.size()));
+        mesh.points.push_back(toWorld(q));
+      }
+      mesh.polygons.push_back(polygon);
+    }
+    (void)view;
+    return mesh;
+  }
+
+ protected:
+  void localContacts(const Vec3& x, double range, std::vector<WallContact>& out) const override {
+    double outside = -std::numeric_limits<double>::infinity();
+    std::size_t deepest = 0;
+    for (std::size_t k = 0; k < planes_.size(); ++k) {
+      const double s = planes_[k].normal.dot(x) - planes_[k].offset;
+      if (s > outside) outside = s, deepest = k;
+    }
+    if (outside >= range) return;  // the distance is at least the largest plane distance
+    if (outside <= 0) {            // centre inside the solid: push out through the nearest face
+      out.push_back({outside, planes_[deepest].normal, static_cast<std::uint32_t>(1u << deepest)});
+      return;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 bestPoint = Vec3::Zero();
+    std::uint32_t bestSet = 0;
+    const std::size_t n = planes_.size();
+    auto consider = [&](const Vec3& q, std::uint32_t set) {
+      if (!inside(q)) return;
+      const double d = (x - q).norm();
+      if (d < best) best = d, bestPoint = q, bestSet = set;
+    };
+    for (std::size_t a = 0; a < n; ++a) {
+      const HalfSpace& A = planes_[a];
+      consider(x - (A.normal.dot(x) - A.offset) * A.normal, 1u << a);
+      for (std::size_t b = a + 1; b < n; ++b) {
+        const HalfSpace& B = planes_[b];
+        Eigen::Matrix2d m;
+        m << 1, A.normal.dot(B.normal), A.normal.dot(B.normal), 1;
+        if (std::abs(m.determinant()) < 1e-12) continue;
+        const Eigen::Vector2d ab = m.inverse() * Eigen::Vector2d(A.normal.dot(x) - A.offset, B.normal.dot(x) - B.offset);
+        consider(x - ab[0] * A.normal - ab[1] * B.normal, (1u << a) | (1u << b));
+        for (std::size_t c = b + 1; c < n; ++c) {
+          Eigen::Matrix3d m3;
+          m3 << A.normal.transpose(), B.normal.transpose(), planes_[c].normal.transpose();
+          if (std::abs(m3.determinant()) < 1e-12) continue;
+          consider(m3.inverse() * Vec3(A.offset, B.offset, planes_[c].offset), (1u << a) | (1u << b) | (1u << c));
+        }
+      }
+    }
+    if (best < range && best > 0) out.push_back({best, (x - bestPoint) / best, bestSet});
+  }
+
+ private:
+  bool inside(const Vec3& q) const {
+    for (const auto& h : planes_)
+      if (h.normal.dot(q) - h.offset > tolerance_) return false;
+    return true;
+  }
+  std::vector<HalfSpace> planes_;
+  double tolerance_;
+};
+
+}  // namespace
+
+void registerIntersectionWall(Catalog& catalog) {
+  Spec plane("half_space", "one face of the solid: the solid is on the side opposite to the normal");
+  plane.vector("point", Dimension::Length(), "a point on the face");
+  plane.vector("normal", Dimension::none(), "outward normal of the face (normalised on load)");
+  Spec s("intersection", "a convex solid, the intersection of half-spaces (up to 20), that particles stay outside of");
+  s.sectionList("faces", std::move(plane), "the half-spaces");
+  s.reference("species", "species", "the material of the wall");
+  s.vector("rotation_centre", Dimension::Length(), "reference point of the motion (default: the first face's point)")
+      .optional();
+  declareMotion(s);
+  Factory<Wall>::add(catalog, "wall", std::move(s), [](const Params& p, BuildContext& context) {
+    const auto& faces = p.list("faces");
+    if (faces.empty() || faces.size() > 20)
+      throw CaseError(p.whereOf("faces"), "an intersection needs between 1 and 20 faces, got " + std::to_string(faces.size()));
+    std::vector<HalfSpace> planes;
+    double scale = 0;
+    for (const auto& f : faces) {
+      if (f.vector("normal").norm() == 0) throw CaseError(f.whereOf("normal"), "'normal' must not be zero");
+      const Vec3 n = f.vector("normal").normalized();
+      planes.push_back({n, n.dot(f.vector("point"))});
+      scale = std::max(scale, f.vector("point").norm());
+    }
+    const Vec3 reference = p.has("rotation_centre") ? p.vector("rotation_centre") : faces[0].vector("point");
+    return std::make_unique<IntersectionWall>(context.speciesIndex(p, "species"), std::move(planes), reference,
+                                              std::max(scale, 1e-3), WallMotion::fromParams(p));
+  });
+}
+
+}  // namespace dpm
