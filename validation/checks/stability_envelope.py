@@ -34,6 +34,7 @@ def collision_case(e, tc, r1, r2, rho1, rho2, v, law=None, time_step=None):
 
 def run(ctx):
     rows = []
+    measured_e = []  # (label, measured, expected) for the figure
     m = 2500 * 4 / 3 * math.pi * 0.5e-3 ** 3
     tc_of_k = lambda k, mred: math.pi / math.sqrt(k / mred)  # elastic, for the stiffness sweep
     scenarios = [
@@ -83,6 +84,8 @@ def run(ctx):
         tc = crossings[1] - crossings[0] if len(crossings) >= 2 else float("nan")
         detail = f"e = {e:.4f}" + (f", t_c = {tc:.4g} s" if math.isfinite(tc) else "")
         rows.append((label, "runs", detail))
+        if e_expected is not None:
+            measured_e.append((label, e, e_expected))
         ctx.expect(f"{label}: finite", 1.0 if finite else 0.0, 1.0, abs_tol=0, source="envelope")
         if e_expected is None:
             ctx.expect(f"{label}: must not run to the end", 0.0, 1.0, abs_tol=0, source="envelope")
@@ -93,6 +96,15 @@ def run(ctx):
         ctx.expect(f"{label}: restitution", e, e_expected, abs_tol=tolerance, source="analytic")
         if tc_expected:
             ctx.expect(f"{label}: contact duration [s]", tc, tc_expected, rel_tol=0.02, source="analytic")
+    axes = ctx.new_figure(size=(9, 4.5))
+    ax = axes[0][0]
+    labels = [x[0] for x in measured_e]
+    ax.bar(range(len(labels)), [x[1] - x[2] for x in measured_e])
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xticks(range(len(labels)))
+    ax.set_xticklabels(labels, rotation=35, ha="right", fontsize=7)
+    ax.set_ylabel("measured - expected restitution")
+    ax.set_title("stability envelope: runs at the extremes (the too-soft contact stops, not shown)")
     lines = ["| scenario | outcome | detail |", "|---|---|---|"] + [f"| {a} | {b} | {c} |" for a, b, c in rows]
     (ctx.workdir / "table.md").write_text("\n".join(lines) + "\n")
     ctx.markdown = "\n".join(lines)
