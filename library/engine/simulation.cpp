@@ -116,6 +116,7 @@ void Simulation::computeForces() {
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
   buildNeighbourSearch();
   forEachCandidatePair([&](int a, int b) {
+    ++candidatePairs_;
     std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
     if (p.isGhost(i) && p.isGhost(j)) return;
     if (p.isGhost(i)) std::swap(i, j);  // i is owned from here on

@@ -61,6 +61,8 @@ class Simulation {
   const SpeciesTable& species() const { return species_; }
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
   std::size_t contactCount() const { return history_.size(); }
+  // Candidate pairs the neighbour search has proposed so far (its work, independent of the machine).
+  std::uint64_t candidatePairs() const { return candidatePairs_; }
 
   double kineticEnergy() const { return translationalEnergy() + rotationalEnergy(); }  // owned particles
   double translationalEnergy() const;
@@ -112,6 +114,7 @@ class Simulation {
   std::vector<std::unique_ptr<Boundary>> runBoundaries_;
   std::mt19937_64 rng_;
   std::size_t inserted_ = 0, removed_ = 0;
+  std::uint64_t candidatePairs_ = 0;
 };
 
 }  // namespace dpm

@@ -76,10 +76,12 @@ class EnergySeries final : public CsvOutput {
   using CsvOutput::CsvOutput;
 
  private:
-  std::string header() const override { return "step,time,translational_energy,rotational_energy,contacts,particles"; }
+  std::string header() const override {
+    return "step,time,translational_energy,rotational_energy,contacts,particles,candidate_pairs";
+  }
   void rows(const Simulation& s, std::ostream& out) const override {
     out << s.steps() << ',' << s.time() << ',' << s.translationalEnergy() << ',' << s.rotationalEnergy() << ','
-        << s.contactCount() << ',' << s.particles().owned() << '\n';
+        << s.contactCount() << ',' << s.particles().owned() << ',' << s.candidatePairs() << '\n';
   }
 };
 
@@ -107,7 +109,8 @@ void registerCsvOutputs(Catalog& catalog) {
     });
   }
   {
-    Spec s("energy_series", "CSV time series of the kinetic energies and the number of contacts");
+    Spec s("energy_series",
+           "CSV time series of the kinetic energies, contacts, particles and the neighbour search's candidate pairs so far");
     commonKeys(s, "energy.csv");
     Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext&) {
       checkFileName(p);
