@@ -58,13 +58,8 @@ struct Hertz final : NormalSlot {
   explicit Hertz(const Params& p)
       : restitution(p.real("restitution")), designSpeed(p.real("design_speed")), where(p.where) {}
   void configure(PairLaw& out, const Species& a, const Species& b) const override {
-    for (const Species* s : {&a, &b})
-      if (!s->rigid && s->youngsModulus <= 0)
-        throw CaseError(where, "the Hertz law needs 'youngs_modulus' of species '" + s->name + "' (or 'rigid: true')");
-    const double compliance = a.complianceTerm() + b.complianceTerm();
-    if (compliance <= 0) throw CaseError(where, "the Hertz law cannot act between two rigid species");
     out.normal = NormalModel::Hertz;
-    out.effectiveModulus = 1 / compliance;
+    out.effectiveModulus = effectiveModulus(a, b, where, "Hertz");
     out.tsujiAlpha = tsujiAlpha(restitution);
     out.designSpeed = designSpeed;
   }

@@ -22,13 +22,8 @@ struct Mindlin final : TangentialSlot {
   SourceLocation where;
   explicit Mindlin(const Params& p) : friction(p.real("friction")), where(p.where) {}
   void configure(PairLaw& law, const Species& a, const Species& b) const override {
-    for (const Species* s : {&a, &b})
-      if (!s->rigid && s->youngsModulus <= 0)
-        throw CaseError(where, "the Mindlin law needs 'youngs_modulus' of species '" + s->name + "' (or 'rigid: true')");
-    const double compliance = a.shearComplianceTerm() + b.shearComplianceTerm();
-    if (compliance <= 0) throw CaseError(where, "the Mindlin law cannot act between two rigid species");
     law.tangential = TangentialModel::Mindlin;
-    law.effectiveShearModulus = 1 / compliance;
+    law.effectiveShearModulus = effectiveShearModulus(a, b, where, "Mindlin");
     law.friction = friction;
   }
 };

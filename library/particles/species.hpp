@@ -22,6 +22,11 @@ struct Species {
   }
 };
 
+// E* and G* of a pair of materials, for elastic contact laws. Throw CaseError at `where` (naming `law`)
+// when a species lacks its Young's modulus or both are rigid.
+double effectiveModulus(const Species& a, const Species& b, const SourceLocation& where, const std::string& law);
+double effectiveShearModulus(const Species& a, const Species& b, const SourceLocation& where, const std::string& law);
+
 class SpeciesTable {
  public:
   int add(Species s) {
