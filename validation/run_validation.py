@@ -50,10 +50,10 @@ def main():
             ctx.figure.tight_layout()
             ctx.figure.savefig(results_dir / f"{path.stem}.png", dpi=110)
         print(f"== {path.stem}: {module.TITLE} ({elapsed:.1f} s)")
-        lines.append(f"\n## {path.stem}: {module.TITLE}\n\n![{path.stem}]({path.stem}.png)\n\n"
-                     "| quantity | dpmapp | reference | tolerance | | source |\n|---|---|---|---|---|---|")
+        lines.append(f"\n## {path.stem}: {module.TITLE}\n\n![{path.stem}]({path.stem}.png)\n")
         if getattr(ctx, "markdown", None):
-            lines.append(ctx.markdown + "\n\n| quantity | dpmapp | reference | tolerance | | source |\n|---|---|---|---|---|---|")
+            lines.append(ctx.markdown + "\n")
+        lines.append("| quantity | dpmapp | reference | tolerance | | source |\n|---|---|---|---|---|---|")
         for quantity, measured, expected, tol, passed, source in ctx.results:
             mark = "PASS" if passed else "FAIL"
             failures += not passed

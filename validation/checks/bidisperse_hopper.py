@@ -16,7 +16,7 @@ def run(ctx):
     import shutil
     base = harness.load_case("bidisperse_hopper.yaml")
     shutil.copy(harness.HERE / "cases" / "hopper.stl", ctx.workdir / "hopper.stl")
-    base["simulation"]["end_time"] = 0.12
+    base["simulation"]["end_time"] = 0.15  # the first particles leave the outlet at about 0.13 s
     variants = {
         "bidisperse, hierarchical grid": base,
         "monodisperse (small only)": harness.variant(base, particles=[base["particles"][0]]),
