@@ -10,6 +10,7 @@
 #include "engine/build_context.hpp"
 #include "engine/simulation.hpp"
 #include "io/output.hpp"
+#include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
@@ -90,12 +91,6 @@ void commonKeys(Spec& s, const std::string& file) {
   s.string("file", "file name inside the run folder").byDefault(file);
 }
 
-void checkFileName(const Params& p) {
-  const std::string& file = p.string("file");
-  if (file.empty() || file.find('/') != std::string::npos || file.find("..") != std::string::npos)
-    throw CaseError(p.whereOf("file"), "'file' must be a plain file name inside the run folder");
-}
-
 }  // namespace
 
 void registerCsvOutputs(Catalog& catalog) {
@@ -104,7 +99,7 @@ void registerCsvOutputs(Catalog& catalog) {
     commonKeys(s, "trace.csv");
     s.integer("max_particles", "how many particles to record").byDefault("10").in(Range::atLeast(1));
     Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext&) {
-      checkFileName(p);
+      requirePlainFileName(p, "file");
       return std::make_unique<ParticleTrace>(p);
     });
   }
@@ -113,7 +108,7 @@ void registerCsvOutputs(Catalog& catalog) {
            "CSV time series of the kinetic energies, contacts, particles and the neighbour search's candidate pairs so far");
     commonKeys(s, "energy.csv");
     Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext&) {
-      checkFileName(p);
+      requirePlainFileName(p, "file");
       return std::make_unique<EnergySeries>(p);
     });
   }

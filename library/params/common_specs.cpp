@@ -18,4 +18,10 @@ Box readBox(const Params& p, const std::string& key) {
   return {b.vector("min"), b.vector("max")};
 }
 
+void requirePlainFileName(const Params& p, const std::string& key) {
+  const std::string& file = p.string(key);
+  if (file.empty() || file.find('/') != std::string::npos || file.find("..") != std::string::npos)
+    throw CaseError(p.whereOf(key), "'" + key + "' must be a plain file name inside the run folder");
+}
+
 }  // namespace dpm

@@ -9,5 +9,7 @@ namespace dpm {
 Spec boxSpec();                                       // {min, max}
 // The box of section `key`; throws CaseError when max is not above min in every axis.
 Box readBox(const Params& p, const std::string& key);
+// Output file names stay inside the run's folder: throws CaseError unless `key` is a plain file name.
+void requirePlainFileName(const Params& p, const std::string& key);
 
 }  // namespace dpm

@@ -5,6 +5,7 @@
 #include "core/diagnostics.hpp"
 #include "engine/simulation.hpp"
 #include "io/atomic_file.hpp"
+#include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 #include "stages/stage.hpp"
 
@@ -54,10 +55,8 @@ void registerStages(Catalog& catalog) {
   Spec s("final_state", "writes the final state's counts, kinetic energy, centre of mass and extent as JSON");
   s.string("file", "file name inside the run folder").byDefault("final_state.json");
   Factory<Stage>::add(catalog, "stage", std::move(s), [](const Params& p, BuildContext&) {
-    const std::string file = p.string("file");
-    if (file.empty() || file.find('/') != std::string::npos || file.find("..") != std::string::npos)
-      throw CaseError(p.whereOf("file"), "'file' must be a plain file name inside the run folder");
-    return std::make_unique<FinalStateStage>(file);
+    requirePlainFileName(p, "file");
+    return std::make_unique<FinalStateStage>(p.string("file"));
   });
 }
 
