@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole fast test suite (unit, CLI, bad-case corpus,
-# schema validation of every case). Long validation runs and benchmarks are not part of it.
+# Installs what is missing, builds, and runs the whole fast test suite: unit, integration, CLI, the bad-case
+# corpus, schema validation of every case and the fast validation tier; then the same tests (without the
+# validation tier) again under AddressSanitizer and UndefinedBehaviorSanitizer (skip with DPM_SANITIZE=0).
+# Long validation runs and benchmarks are not part of it (validation/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j 2 -LE long
+if [ "${DPM_SANITIZE:-1}" != 0 ]; then
+  bash scripts/test-sanitizers.sh
+fi
