@@ -32,6 +32,7 @@ void commonKeys(Spec& s) {
 // What every multi-particle inserter shares: species mixture, size distribution, velocities.
 struct Common {
   std::vector<int> species;
+  std::vector<double> densities;  // of each species above
   std::discrete_distribution<int> speciesPick;
   std::unique_ptr<SizeDistribution> radius;
   Vec3 velocity;
@@ -41,7 +42,10 @@ struct Common {
   Common(const Params& p, BuildContext& context)
       : radius(Factory<SizeDistribution>::make(p.section("radius"), context)), velocity(p.vector("velocity")),
         randomVelocity(p.real("random_velocity")), where(p.where) {
-    for (const auto& name : p.strings("species")) species.push_back(context.species.index(name));
+    for (const auto& name : p.strings("species")) {
+      species.push_back(context.species.index(name));
+      densities.push_back(context.species[species.back()].density);
+    }
     std::vector<double> fractions(species.size(), 1.0);
     if (p.has("fractions")) {
       fractions = p.reals("fractions");
@@ -52,11 +56,11 @@ struct Common {
     speciesPick = std::discrete_distribution<int>(fractions.begin(), fractions.end());
   }
 
-  // One species draws no random number, so that a single-species scene does not depend on this.
-  int pickSpecies(std::mt19937_64& rng) {
-    return species.size() == 1 ? species[0] : species[static_cast<std::size_t>(speciesPick(rng))];
+  // Which of the species (an index into `species` and `densities`). One species draws no random number,
+  // so that a single-species scene does not depend on this.
+  std::size_t pick(std::mt19937_64& rng) {
+    return species.size() == 1 ? 0 : static_cast<std::size_t>(speciesPick(rng));
   }
-  double density(const BuildContext& context, int s) const { return context.species[s].density; }
 
   Vec3 randomPart(std::mt19937_64& rng) const {
     if (randomVelocity <= 0) return Vec3::Zero();
@@ -139,8 +143,9 @@ class LatticeInserter final : public Inserter {
         for (int i = 0; i < count(0); ++i)
           for (const auto& b : basis) {
             const Vec3 x = region_.min + cell * (Vec3(i, j, k) + b);
-            const int sp = common_.pickSpecies(context.rng);
-            particles.addOwned(x, Vec3::Zero(), common_.radius->sample(context.rng), common_.density(context, sp), sp);
+            const std::size_t k = common_.pick(context.rng);
+            particles.addOwned(x, Vec3::Zero(), common_.radius->sample(context.rng), common_.densities[k],
+                               common_.species[k]);
           }
     if (particles.owned() == first)
       throw CaseError(common_.where, "the lattice region is smaller than one lattice cell: no particle was inserted");
@@ -163,11 +168,24 @@ class RandomBoxInserter final : public Inserter {
     const std::size_t first = particles.owned();
     double largest = common_.radius->largest();
     for (std::size_t i = 0; i < particles.owned(); ++i) largest = std::max(largest, particles.radius[i]);
-    const double cell = 2 * largest;
-    // A hash grid of everything already placed, so each trial checks only its neighbourhood.
+    // A hash grid of everything already placed, so each trial checks only its neighbourhood. Across a
+    // periodic axis the cells wrap round (a whole number of cells at least 2 radii wide fills the period).
+    const Box& domain = context.domain;
+    long long cells[3];
+    double width[3];
+    for (int a = 0; a < 3; ++a) {
+      const bool periodic = context.topology.periodic[static_cast<std::size_t>(a)];
+      cells[a] = periodic ? std::max(1LL, static_cast<long long>(std::floor(domain.size()[a] / (2 * largest)))) : 0;
+      width[a] = periodic ? domain.size()[a] / static_cast<double>(cells[a]) : 2 * largest;
+    }
+    auto wrap = [&](long long i, int a) { return cells[a] ? ((i % cells[a]) + cells[a]) % cells[a] : i; };
+    auto cellOf = [&](const Vec3& x, int a) {
+      return wrap(static_cast<long long>(std::floor((x[a] - domain.min[a]) / width[a])), a);
+    };
+    auto key = [&](long long i, long long j, long long k) {
+      return (wrap(i, 0) * 73856093LL) ^ (wrap(j, 1) * 19349663LL) ^ (wrap(k, 2) * 83492791LL);
+    };
     std::unordered_map<long long, std::vector<std::size_t>> grid;
-    auto cellOf = [&](const Vec3& x, int a) { return static_cast<long long>(std::floor(x[a] / cell)); };
-    auto key = [](long long i, long long j, long long k) { return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL); };
     for (std::size_t i = 0; i < particles.owned(); ++i)
       grid[key(cellOf(particles.position[i], 0), cellOf(particles.position[i], 1), cellOf(particles.position[i], 2))]
           .push_back(i);
@@ -176,7 +194,7 @@ class RandomBoxInserter final : public Inserter {
     };
     for (long long n = 0; n < count_; ++n) {
       const double r = common_.radius->sample(context.rng);
-      const int sp = common_.pickSpecies(context.rng);
+      const std::size_t kind = common_.pick(context.rng);
       bool placed = false;
       for (long long attempt = 0; attempt < attempts_ && !placed; ++attempt) {
         const Vec3 x = randomCentre(region_, r, context.topology, context.rng);
@@ -193,13 +211,8 @@ class RandomBoxInserter final : public Inserter {
                   break;
                 }
             }
-        // Periodic images can be far away in cell coordinates; check them exhaustively (rare: near faces only).
-        if (free && (context.topology.periodic[0] || context.topology.periodic[1] || context.topology.periodic[2])) {
-          for (std::size_t q = 0; q < particles.owned() && free; ++q)
-            if (distance(x, particles.position[q]) < r + particles.radius[q]) free = false;
-        }
         if (!free) continue;
-        const auto i = particles.addOwned(x, Vec3::Zero(), r, common_.density(context, sp), sp);
+        const auto i = particles.addOwned(x, Vec3::Zero(), r, common_.densities[kind], common_.species[kind]);
         grid[key(ci, cj, ck)].push_back(i);
         placed = true;
       }
@@ -226,9 +239,7 @@ class RateBoxInserter final : public Inserter {
       : common_(p, context), region_(readBox(p, "region")), massRate_(p.has("mass_rate")),
         rate_(massRate_ ? p.function("mass_rate") : p.function("rate")), start_(p.real("start")),
         stop_(p.has("stop") ? p.real("stop") : context.endTime), attempts_(p.integer("max_attempts")),
-        topology_(context.topology), domain_(context.domain) {
-    for (int sp : common_.species) densities_.push_back(context.species[sp].density);
-  }
+        topology_(context.topology), domain_(context.domain) {}
 
   void insert(ParticleStore&, BuildContext&) override {}
   bool actsDuringRun() const override { return true; }
@@ -243,15 +254,15 @@ class RateBoxInserter final : public Inserter {
     for (;;) {
       if (nextRadius_ < 0) {
         nextRadius_ = common_.radius->sample(rng);
-        nextSpecies_ = common_.pickSpecies(rng);
+        nextKind_ = common_.pick(rng);
       }
-      const double density = densities_[indexOf(nextSpecies_)];
+      const double density = common_.densities[nextKind_];
       const double need = massRate_ ? density * 4.0 / 3.0 * std::numbers::pi * std::pow(nextRadius_, 3) : 1.0;
       if (owed_ < need) break;
       Vec3 x;
       if (!findFreeSpot(particles, nextRadius_, rng, x)) break;  // full for now
-      const auto i = particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density, nextSpecies_);
-      (void)i;
+      particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density,
+                         common_.species[nextKind_]);
       owed_ -= need;
       nextRadius_ = -1;
       ++added;
@@ -260,11 +271,6 @@ class RateBoxInserter final : public Inserter {
   }
 
  private:
-  std::size_t indexOf(int sp) const {
-    for (std::size_t k = 0; k < common_.species.size(); ++k)
-      if (common_.species[k] == sp) return k;
-    return 0;
-  }
   // Brute force over the particles: insertion places a few particles per step, each costing O(N).
   bool findFreeSpot(const ParticleStore& particles, double r, std::mt19937_64& rng, Vec3& x) const {
     for (long long attempt = 0; attempt < attempts_; ++attempt) {
@@ -285,10 +291,9 @@ class RateBoxInserter final : public Inserter {
   long long attempts_;
   Topology topology_;
   Box domain_;
-  std::vector<double> densities_;
   double owed_ = 0;
   double nextRadius_ = -1;
-  int nextSpecies_ = 0;
+  std::size_t nextKind_ = 0;
 };
 
 }  // namespace

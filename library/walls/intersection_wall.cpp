@@ -26,7 +26,7 @@ class IntersectionWall final : public Wall {
     for (auto& h : planes_) h.offset -= h.normal.dot(reference);  // body frame
   }
 
-  SurfaceMesh surface(const Box& view) const override {
+  SurfaceMesh surface(const Box&) const override {  // a bounded solid: drawn whole
     // Each face: the corners (three-plane points) that lie on it and inside all others, ordered by angle.
     SurfaceMesh mesh;
     const std::size_t n = planes_.size();
@@ -59,7 +59,6 @@ class IntersectionWall final : public Wall {
       }
       mesh.polygons.push_back(polygon);
     }
-    (void)view;
     return mesh;
   }
 
