@@ -114,6 +114,7 @@ void Simulation::computeForces() {
     p.torque[i].setZero();
   }
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
+  records_.clear();
   buildNeighbourSearch();
   forEachCandidatePair([&](int a, int b) {
     ++candidatePairs_;
@@ -175,6 +176,7 @@ void Simulation::pairForce(std::size_t i, std::size_t j, std::size_t reactionTo)
   if (flip) stored.sliding = -stored.sliding;
   p.force[i] += r.force;
   p.torque[i] += r.torqueI;
+  if (recording_) record(p.id[i], p.id[j], -1, p.position[i] + c.leverI * c.normal, c, r.force);
   if (reactionTo != SIZE_MAX) {
     p.force[reactionTo] -= r.force;
     p.torque[reactionTo] += r.torqueJ;
@@ -208,11 +210,18 @@ void Simulation::wallForces() {
         const ContactResult r = computeContact(law, c, state, settings_.timeStep);
         p.force[i] += r.force;
         p.torque[i] += r.torqueI;
+        if (recording_) record(p.id[i], 0, static_cast<int>(w), contactPoint, c, r.force);
         wall.force -= r.force;
         wall.torque -= (contactPoint - wall.reference()).cross(r.force);
       }
     }
   }
+}
+
+void Simulation::record(std::uint64_t first, std::uint64_t second, int wall, const Vec3& point,
+                        const ContactGeometry& c, const Vec3& force) {
+  const Vec3 normalForce = force.dot(c.normal) * c.normal;
+  records_.push_back({first, second, wall, point, c.normal, c.overlap, normalForce, force - normalForce});
 }
 
 void Simulation::tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const {

@@ -14,6 +14,7 @@
 #include "contact/contact_history.hpp"
 #include "contact/contact_table.hpp"
 #include "core/box.hpp"
+#include "engine/contact_record.hpp"
 #include "neighbour/hierarchical_grid.hpp"
 #include "neighbour/linked_cells.hpp"
 #include "particles/particle_store.hpp"
@@ -61,6 +62,10 @@ class Simulation {
   const SpeciesTable& species() const { return species_; }
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
   std::size_t contactCount() const { return history_.size(); }
+  // Contacts of the last force computation, if recording was asked for before it (outputs that write
+  // contacts ask before the steps they write; recording costs a copy per contact, so it is off otherwise).
+  void recordContacts(bool on) { recording_ = on; }
+  const std::vector<ContactRecord>& contactRecords() const { return records_; }
   // Candidate pairs the neighbour search has proposed so far (its work, independent of the machine).
   std::uint64_t candidatePairs() const { return candidatePairs_; }
 
@@ -94,6 +99,8 @@ class Simulation {
     else
       cells_.forEachPair(visit);
   }
+  void record(std::uint64_t first, std::uint64_t second, int wall, const Vec3& point, const ContactGeometry& c,
+              const Vec3& force);
   [[noreturn]] void tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const;
   void wallForces();
 
@@ -115,6 +122,8 @@ class Simulation {
   std::mt19937_64 rng_;
   std::size_t inserted_ = 0, removed_ = 0;
   std::uint64_t candidatePairs_ = 0;
+  bool recording_ = false;
+  std::vector<ContactRecord> records_;
 };
 
 }  // namespace dpm

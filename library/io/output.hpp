@@ -1,22 +1,38 @@
 #pragma once
 // Outputs write results while the run goes, each on its own trigger, into the run's folder.
+// Every output can be checkpointed: it saves what it needs to continue its files (counters, the entries
+// of its series, the length of what it has written), and `resume` reopens them after a restart so that
+// a series lists every snapshot once, in time order, with nothing written after the checkpoint left over.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace dpm {
 
+class BinaryReader;
+class BinaryWriter;
 class Catalog;
 class Simulation;
 
 class Output {
  public:
   virtual ~Output() = default;
+  // A fresh run: creates the output's files in `folder`.
   virtual void open(const std::filesystem::path& folder) = 0;
   virtual bool due(const Simulation& simulation) = 0;
   virtual void write(const Simulation& simulation) = 0;
   // Called once after the last step; returns the files a user should open, for the summary.
   virtual std::vector<std::filesystem::path> close(const Simulation& simulation) = 0;
+
+  // Whether the forces of the step that ends at (time, step) must be recorded as contacts for this
+  // output (contact network, coordination). `last` is true for the run's last step, which close() writes.
+  virtual bool needsContacts(double /*time*/, long /*step*/, double /*dt*/, bool /*last*/) const { return false; }
+
+  // Checkpoint and restart: saveState() is called right after the outputs of a step were written;
+  // resume() replaces open() when a run continues from that checkpoint, in the same folder.
+  // (Defaults in output.cpp refuse; every output overrides them.)
+  virtual void saveState(BinaryWriter& out) const;
+  virtual void resume(const std::filesystem::path& folder, BinaryReader& state);
 };
 
 void registerOutputs(Catalog& catalog);     // vtk
