@@ -11,6 +11,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DPM_BUILD_TESTS "Build the unit and integration tests" ON)
+option(DPM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang; CMake preset 'fuzz')" OFF)
 
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -29,4 +30,8 @@ add_subdirectory(app)
 if(DPM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DPM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -5,10 +5,10 @@
 #include "registry/catalog.hpp"
 
 namespace dpm {
+namespace {
 
-LoadedCase loadCase(const std::string& path) {
-  Diagnostics diagnostics;
-  auto tree = readCaseFile(path, diagnostics);
+// What both entry points do once the tree is read (or failed to be).
+LoadedCase validateCase(std::optional<Node> tree, const std::string& path, Diagnostics& diagnostics) {
   if (!tree) throw CaseError(diagnostics);
   if (!tree->isMap()) {
     diagnostics.error(tree->where, "a case file must be a map of sections (simulation, species, ...), got " +
@@ -18,6 +18,20 @@ LoadedCase loadCase(const std::string& path) {
   Params params = validateTree(*tree, caseSpec(), catalog(), diagnostics);
   if (!diagnostics.empty()) throw CaseError(diagnostics);
   return {path, std::move(*tree), std::move(params)};
+}
+
+}  // namespace
+
+LoadedCase loadCase(const std::string& path) {
+  Diagnostics diagnostics;
+  auto tree = readCaseFile(path, diagnostics);
+  return validateCase(std::move(tree), path, diagnostics);
+}
+
+LoadedCase loadCaseText(const std::string& text, const std::string& displayName, CaseFormat format) {
+  Diagnostics diagnostics;
+  auto tree = readCaseText(text, displayName, format, diagnostics);
+  return validateCase(std::move(tree), displayName, diagnostics);
 }
 
 }  // namespace dpm

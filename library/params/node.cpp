@@ -21,6 +21,34 @@ std::string Node::kindName() const {
   return "?";
 }
 
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  return dot == std::string::npos ? "" : path.substr(dot + 1);
+}
+
+bool isBlank(const std::string& text) { return text.find_first_not_of(" \t\r\n") == std::string::npos; }
+
+}  // namespace
+
+std::optional<CaseFormat> caseFormatOf(const std::string& path) {
+  const std::string ext = extensionOf(path);
+  if (ext == "xml") return CaseFormat::Xml;
+  if (ext == "yaml" || ext == "yml") return CaseFormat::Yaml;
+  return std::nullopt;
+}
+
+std::optional<Node> readCaseText(const std::string& text, const std::string& displayName, CaseFormat format,
+                                 Diagnostics& diagnostics) {
+  if (isBlank(text)) {
+    diagnostics.error({displayName, 0, 0}, "the case file is empty");
+    return std::nullopt;
+  }
+  return format == CaseFormat::Xml ? readXml(text, displayName, diagnostics)
+                                   : readYaml(text, displayName, diagnostics);
+}
+
 std::optional<Node> readCaseFile(const std::string& path, Diagnostics& diagnostics) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -29,16 +57,15 @@ std::optional<Node> readCaseFile(const std::string& path, Diagnostics& diagnosti
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
-  if (buffer.str().find_first_not_of(" \t\r\n") == std::string::npos) {
-    diagnostics.error({path, 0, 0}, "the case file is empty");
+  const std::string text = buffer.str();
+  const auto format = caseFormatOf(path);
+  // An empty file is reported as empty whatever its extension (readCaseText says so).
+  if (!format && !isBlank(text)) {
+    diagnostics.error({path, 0, 0},
+                      "unknown case file extension '." + extensionOf(path) + "'; use .yaml, .yml or .xml");
     return std::nullopt;
   }
-  const auto dot = path.find_last_of('.');
-  const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  if (ext == "xml") return readXml(buffer.str(), path, diagnostics);
-  if (ext == "yaml" || ext == "yml") return readYaml(buffer.str(), path, diagnostics);
-  diagnostics.error({path, 0, 0}, "unknown case file extension '." + ext + "'; use .yaml, .yml or .xml");
-  return std::nullopt;
+  return readCaseText(text, path, format.value_or(CaseFormat::Yaml), diagnostics);
 }
 
 }  // namespace dpm

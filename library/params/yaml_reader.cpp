@@ -1,5 +1,9 @@
 // YAML spelling of the case tree, read with yaml-cpp.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <sstream>
 
 #include "params/node.hpp"
 
@@ -50,18 +54,72 @@ Node convert(const YAML::Node& y, const std::string& file, Diagnostics& diagnost
   return n;
 }
 
+// Where each document of a YAML stream starts and where its first node is, without building the documents.
+class DocumentScan : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;      // per document: where the parser began it
+  std::vector<YAML::Mark> firstNodes;  // per document: its root node (what YAML::Node::Mark() gives)
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    rootSeen_ = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (!rootSeen_) firstNodes.push_back(mark);
+    rootSeen_ = true;
+  }
+  bool rootSeen_ = false;
+};
+
 }  // namespace
 
 std::optional<Node> readYaml(const std::string& text, const std::string& fileName, Diagnostics& diagnostics) {
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.empty()) {
+    // The documents are counted with yaml-cpp's event parser, not YAML::LoadAll: in yaml-cpp up to 0.8.0
+    // (Debian 12 has 0.7), a ',' where a document should start (",", "a: 1\n---\n,") is never consumed,
+    // and LoadAll appends an empty document for it forever, eating all memory (yaml-cpp issue #1040, found
+    // by fuzz/fuzz_case_reader). A parser that begins a document where it began the previous one has made
+    // no progress: that is reported as a syntax error at that place.
+    DocumentScan scan;
+    {
+      std::istringstream stream(text);
+      YAML::Parser parser(stream);
+      while (parser.HandleNextDocument(scan)) {
+        const std::size_t n = scan.starts.size();
+        if (n >= 2 && scan.starts[n - 1].pos == scan.starts[n - 2].pos) {
+          const YAML::Mark& stuck = scan.starts[n - 1];
+          const auto pos = static_cast<std::size_t>(stuck.pos);
+          const unsigned char c = pos < text.size() ? static_cast<unsigned char>(text[pos]) : 0;
+          const std::string what = std::isgraph(c) ? std::string("'") + static_cast<char>(c) + "'" : "text";
+          diagnostics.error(at(fileName, stuck),
+                            "YAML syntax error: unexpected " + what + " where a value should start");
+          return std::nullopt;
+        }
+      }
+    }
+    if (scan.starts.empty()) {
       diagnostics.error({fileName, 0, 0}, "the case file is empty");
       return std::nullopt;
     }
-    if (documents.size() > 1) {
+    if (scan.starts.size() > 1) {
       // Point at the '---' that starts the second document: the last one before its first node.
-      SourceLocation separator = at(fileName, documents[1].Mark());
+      SourceLocation separator = at(fileName, scan.firstNodes.at(1));
       std::size_t lineStart = 0;
       for (int line = 1; lineStart < text.size() && line < separator.line; ++line) {
         if (text.compare(lineStart, 3, "---") == 0) separator = {fileName, line, 1};
@@ -75,7 +133,7 @@ std::optional<Node> readYaml(const std::string& text, const std::string& fileNam
       return std::nullopt;
     }
     const std::size_t before = diagnostics.size();
-    Node tree = convert(documents[0], fileName, diagnostics, 0);
+    Node tree = convert(YAML::Load(text), fileName, diagnostics, 0);  // the one document
     if (diagnostics.size() != before) return std::nullopt;
     return tree;
   } catch (const YAML::Exception& e) {

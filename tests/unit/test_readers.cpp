@@ -61,6 +61,31 @@ TEST(YamlReader, SyntaxErrorHasLocation) {
   EXPECT_NE(d.items()[0].message.find("YAML syntax error"), std::string::npos);
 }
 
+// Found by fuzzing (fuzz/fuzz_case_reader.cpp): a ',' where a document starts made yaml-cpp 0.7's LoadAll
+// append empty documents forever, so `dpmapp check` hung and ate all memory. It is now a syntax error there.
+TEST(YamlReader, StrayCommaWhereADocumentStartsIsASyntaxErrorNotAnEndlessLoop) {
+  const struct {
+    const char* text;
+    const char* where;
+  } cases[] = {{",", "s.yaml:1:1"}, {", a", "s.yaml:1:1"}, {"# note\n, simulation:\n", "s.yaml:2:1"},
+               {"a: 1\n---\n,", "s.yaml:3:1"}};
+  for (const auto& c : cases) {
+    Diagnostics d;
+    EXPECT_FALSE(readYaml(c.text, "s.yaml", d)) << c.text;
+    ASSERT_EQ(d.size(), 1u) << c.text;
+    EXPECT_EQ(d.items()[0].where.str(), c.where) << c.text;
+    EXPECT_EQ(d.items()[0].message, "YAML syntax error: unexpected ',' where a value should start") << c.text;
+  }
+}
+
+TEST(YamlReader, SecondDocumentIsReportedAtItsSeparator) {
+  Diagnostics d;
+  EXPECT_FALSE(readYaml("a: 1\n---\nb: 2\n", "two.yaml", d));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d.items()[0].where.str(), "two.yaml:2:1");
+  EXPECT_NE(d.items()[0].message.find("second one starts here"), std::string::npos);
+}
+
 TEST(XmlReader, MapsElementsAttributesAndItemsToTheSameTree) {
   Diagnostics d;
   const auto tree = readXml(kXml, "c.xml", d);
