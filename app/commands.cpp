@@ -19,52 +19,11 @@
 namespace dpm::app {
 namespace fs = std::filesystem;
 
-namespace {
-
 int reportCaseError(const CaseError& e) {
   for (const auto& d : e.diagnostics().items()) fmt::print(stderr, "{}: error: {}\n", d.where.str(), d.message);
   fmt::print(stderr, "{} error{} found; nothing was run.\n", e.diagnostics().size(),
              e.diagnostics().size() == 1 ? "" : "s");
   return kInvalidCase;
-}
-
-}  // namespace
-
-int runCommand(const RunArguments& args) {
-  try {
-    const LoadedCase loaded = loadCase(args.casePath);
-    RunPlan plan = buildRun(loaded);
-    const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
-    if (fs::exists(folder) && !fs::is_empty(folder)) {
-      if (!args.overwrite) {
-        fmt::print(stderr, "error: the output folder '{}' exists and is not empty; use --overwrite to replace it, "
-                           "or --output to choose another\n", folder.string());
-        return kUsage;
-      }
-      fs::remove_all(folder);
-    }
-    fs::create_directories(folder);
-    fmt::print("dpmapp: running '{}' ({})\n", plan.name, args.casePath);
-    for (const auto& note : plan.notes) fmt::print("  {}\n", note);
-    RunOptions options;
-    options.progress = args.forceProgress || ::isatty(STDERR_FILENO);
-    options.maxSteps = args.maxSteps;
-    const RunReport report = runToEnd(plan, folder, options);
-    fmt::print("done: {} steps, {} particles, t = {:.6g} s, wall time {:.3g} s ({:.3g} particle-steps/s)\n",
-               report.steps, report.particles, plan.simulation->time(), report.wallSeconds,
-               report.particleStepsPerSecond);
-    fmt::print("outputs in {}:\n", fs::absolute(folder).string());
-    for (const auto& f : report.files) fmt::print("  {}\n", f.string());
-    return kOk;
-  } catch (const CaseError& e) {
-    return reportCaseError(e);
-  } catch (const RunError& e) {
-    fmt::print(stderr, "error: the run failed: {}\n", e.what());
-    return kRunFailed;
-  } catch (const std::exception& e) {  // file system and anything unforeseen: a message, never a crash
-    fmt::print(stderr, "error: {}\n", e.what());
-    return kRunFailed;
-  }
 }
 
 int checkCommand(const std::vector<std::string>& cases) {

@@ -3,6 +3,10 @@
 #include <string>
 #include <vector>
 
+namespace dpm {
+class CaseError;
+}
+
 namespace dpm::app {
 
 // Exit codes, documented in the README.
@@ -17,9 +21,17 @@ struct RunArguments {
   bool overwrite = false;
   long maxSteps = -1;
   bool forceProgress = false;
+  std::string restartFrom;   // a checkpoint file: continue from it (the case may change only safe keys)
 };
 
+// Prints every diagnostic as file:line:col: error: ...; returns kInvalidCase.
+int reportCaseError(const CaseError& e);
+
 int runCommand(const RunArguments& args);
+// Continues the run in `folder` from its newest readable checkpoint, with the case stored in it.
+int resumeCommand(const std::string& folder, long maxSteps, bool forceProgress);
+// Prints what a checkpoint holds (JSON), including a digest of the simulation state.
+int inspectCommand(const std::string& checkpoint);
 int checkCommand(const std::vector<std::string>& cases);
 int schemaCommand();
 int listCommand();

@@ -31,6 +31,22 @@ int dispatch(int argc, char** argv) {
   runCmd->add_flag("--overwrite", run.overwrite, "replace an existing output folder");
   runCmd->add_option("--steps", run.maxSteps, "stop after this many steps");
   runCmd->add_flag("--progress", run.forceProgress, "show progress even when stderr is not a terminal");
+  runCmd->add_option("--restart", run.restartFrom,
+                     "continue from this checkpoint, in its run folder; the case may change only end_time, outputs, "
+                     "stages and checkpoint")
+      ->check(CLI::ExistingFile);
+
+  std::string resumeFolder;
+  long resumeSteps = -1;
+  bool resumeProgress = false;
+  auto* resumeCmd = cli.add_subcommand("resume", "continue a stopped run from its newest checkpoint, with its own case");
+  resumeCmd->add_option("folder", resumeFolder, "the run folder")->required()->check(CLI::ExistingDirectory);
+  resumeCmd->add_option("--steps", resumeSteps, "stop when the step count reaches this");
+  resumeCmd->add_flag("--progress", resumeProgress, "show progress even when stderr is not a terminal");
+
+  std::string inspectFile;
+  auto* inspectCmd = cli.add_subcommand("inspect", "print what a checkpoint holds, as JSON");
+  inspectCmd->add_option("checkpoint", inspectFile, "checkpoint file (.dpmckpt)")->required();
 
   std::vector<std::string> checkCases;
   auto* checkCmd = cli.add_subcommand("check", "validate case files without running them");
@@ -58,6 +74,8 @@ int dispatch(int argc, char** argv) {
     return code == 0 ? kOk : kUsage;
   }
   if (*runCmd) return runCommand(run);
+  if (*resumeCmd) return resumeCommand(resumeFolder, resumeSteps, resumeProgress);
+  if (*inspectCmd) return inspectCommand(inspectFile);
   if (*checkCmd) return checkCommand(checkCases);
   if (*schemaCmd) return schemaCommand();
   if (*listCmd) return listCommand();

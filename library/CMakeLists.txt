@@ -6,4 +6,15 @@ target_compile_options(dpm PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(dpm
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp pugixml::pugixml muparser::muparser
-          VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry)
+          VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry ${HDF5_C_LIBRARIES})
+# The HDF5 C API, for the 'hdf5' output (io/hdf5_*.cpp); FindHDF5 gives variables, not always a target.
+target_include_directories(dpm PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(dpm PRIVATE ${HDF5_C_DEFINITIONS})
+
+# The version and git revision, for checkpoints, summary.json and benchmark logs (fixed at configure time).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE DPM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT DPM_GIT_REVISION)
+  set(DPM_GIT_REVISION "unknown")
+endif()
+target_compile_definitions(dpm PUBLIC DPM_VERSION="${PROJECT_VERSION}" DPM_GIT_REVISION="${DPM_GIT_REVISION}")

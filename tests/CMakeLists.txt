@@ -5,7 +5,10 @@ include(GoogleTest)
 file(GLOB DPM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
 add_executable(dpm_tests ${DPM_TEST_SOURCES})
-target_link_libraries(dpm_tests PRIVATE dpm GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_link_libraries(dpm_tests PRIVATE dpm GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+                      ${HDF5_C_LIBRARIES})
+# The restart tests read HDF5 files back with the plain C API.
+target_include_directories(dpm_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(dpm_tests PRIVATE DPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dpm_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
 
@@ -26,6 +29,12 @@ add_test(NAME cli_contract
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_contract PROPERTIES LABELS "cli" TIMEOUT 600)
 
+# The 'hdf5' output read back by h5py (an independent reader): layout, units, shapes, values.
+add_test(NAME hdf5_layout
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hdf5_layout.py
+                 $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(hdf5_layout PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # `mpirun -np 1 dpmapp case.yaml` works (the executable is an MPI program).
 add_test(NAME mpirun_one_rank
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:dpmapp> run
@@ -42,3 +51,8 @@ add_test(NAME validation_fast
                  $<TARGET_FILE:dpmapp> --tier fast --results ${CMAKE_BINARY_DIR}/validation_results
                  --workdir ${CMAKE_BINARY_DIR}/validation_work)
 set_tests_properties(validation_fast PROPERTIES LABELS "validation" TIMEOUT 1200)
+
+# Checkpoint and restart end to end: restart with a later end time, SIGKILL + resume, SIGTERM, damaged files.
+add_test(NAME restart_end_to_end
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(restart_end_to_end PROPERTIES LABELS "cli" TIMEOUT 900)

@@ -13,6 +13,8 @@ struct Topology {
   std::array<bool, 3> periodic{false, false, false};
 };
 
+class BinaryReader;
+class BinaryWriter;
 class ParticleStore;
 
 class Boundary {
@@ -22,6 +24,9 @@ class Boundary {
   // Called once per step after the drift, with no ghosts present. Returns how many particles it removed.
   virtual bool actsDuringRun() const { return false; }
   virtual std::size_t duringRun(ParticleStore&, double /*t*/) { return 0; }
+  // Checkpoints: what a run-time boundary remembers between steps (none of today's do).
+  virtual void saveState(BinaryWriter&) const {}
+  virtual void restoreState(BinaryReader&) {}
 };
 
 void registerBoundaries(Catalog& catalog);

@@ -58,6 +58,22 @@ Spec contactLawSpec() {
   return s;
 }
 
+Spec checkpointSpec() {
+  Spec s("checkpoint", "when the run saves its whole state, to continue after a stop (dpmapp resume <folder>)");
+  s.boolean("enabled", "write checkpoints at all (also on SIGINT/SIGTERM and at the end)").byDefault("true");
+  s.real("interval", Dimension::Time(), "simulated time between checkpoints").optional().in(Range::positive());
+  s.integer("every_steps", "steps between checkpoints, instead of 'interval'").optional().in(Range::atLeast(1));
+  s.real("every_wall_seconds", Dimension::Time(),
+         "wall-clock time between checkpoints, whatever the simulated time (bounds what a crash can cost)")
+      .byDefault("1800 s")
+      .in(Range::positive());
+  s.integer("keep", "how many of the newest checkpoints to keep in <run folder>/checkpoints").byDefault("2").in(
+      Range::atLeast(1));
+  s.boolean("at_end", "write one at the end of the run, so that it can be continued with a later end_time")
+      .byDefault("true");
+  return s;
+}
+
 Spec buildCaseSpec() {
   Spec s("case", "a dpmapp case: what to simulate and what to write");
   s.section("simulation", simulationSpec(), "time, domain and global settings");
@@ -70,6 +86,7 @@ Spec buildCaseSpec() {
   s.componentList("boundaries", "boundary", "boundary conditions");
   s.componentList("outputs", "output", "results written during the run");
   s.componentList("stages", "stage", "analysis stages run after the simulation, in order");
+  s.section("checkpoint", checkpointSpec(), "checkpoints for restarts (all defaults if left out)").optional();
   return s;
 }
 

@@ -2,10 +2,13 @@
 // Contact history (the springs of ContactState) keyed by the stable ids of the two surfaces, so it follows
 // the contact through re-sorting, periodic wrapping and, later, rank migration. Entries not touched in
 // a step are dropped at the end of it: the contact has ended.
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
 
 #include "contact/contact_kernel.hpp"
+#include "io/binary_stream.hpp"
 
 namespace dpm {
 
@@ -28,6 +31,39 @@ class ContactHistory {
     std::erase_if(entries_, [step](const auto& kv) { return kv.second.lastStep != step; });
   }
   std::size_t size() const { return entries_.size(); }
+
+  // Checkpoints: entries in key order, so that equal histories give equal bytes.
+  void saveState(BinaryWriter& out) const {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(entries_.size());
+    for (const auto& [key, entry] : entries_) keys.push_back(key);
+    std::sort(keys.begin(), keys.end());
+    out.put<std::uint64_t>(keys.size());
+    for (auto key : keys) {
+      const Entry& e = entries_.at(key);
+      out.put(key);
+      out.put(e.lastStep);
+      out.put(e.state.sliding);
+      out.put(e.state.rolling);
+      out.put(e.state.twist);
+    }
+  }
+  void restoreState(BinaryReader& in) {
+    constexpr std::size_t kEntryBytes = 2 * 8 + 7 * 8;
+    const auto n = in.getCount(in.remaining() / kEntryBytes, "contacts for the data left");
+    std::unordered_map<std::uint64_t, Entry> entries;
+    entries.reserve(n);
+    for (std::uint64_t k = 0; k < n; ++k) {
+      const auto key = in.get<std::uint64_t>();
+      Entry e;
+      e.lastStep = in.get<long>();
+      e.state.sliding = in.getVec3();
+      e.state.rolling = in.getVec3();
+      e.state.twist = in.get<double>();
+      if (!entries.emplace(key, e).second) in.fail("contact " + std::to_string(key) + " is listed twice");
+    }
+    entries_ = std::move(entries);
+  }
 
  private:
   struct Entry {

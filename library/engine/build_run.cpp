@@ -77,6 +77,18 @@ RunPlan buildRun(const LoadedCase& loaded) {
   auto walls = buildAll<Wall>(root.list("walls"), context, errors);
   auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
   plan.outputs = buildAll<Output>(root.list("outputs"), context, errors);
+  for (const auto& o : root.list("outputs")) plan.outputTypes.push_back(o.type);
+  {
+    const Params& c = root.section("checkpoint");
+    plan.checkpoints.enabled = c.boolean("enabled");
+    if (c.has("interval") && c.has("every_steps"))
+      errors.error(c.whereOf("every_steps"), "give either 'interval' or 'every_steps', not both");
+    if (c.has("interval")) plan.checkpoints.trigger = Trigger::everyTime(c.real("interval"));
+    if (c.has("every_steps")) plan.checkpoints.trigger = Trigger::everySteps(c.integer("every_steps"));
+    plan.checkpoints.wallSeconds = c.real("every_wall_seconds");
+    plan.checkpoints.keep = static_cast<int>(c.integer("keep"));
+    plan.checkpoints.atEnd = c.boolean("at_end");
+  }
   plan.stages = buildAll<Stage>(root.list("stages"), context, errors);
   throwIfAny(errors);
 
@@ -152,15 +164,22 @@ RunPlan buildRun(const LoadedCase& loaded) {
     settings.timeStep = settings.endTime;  // only to build the scene for the remaining checks
   }
 
-  // A periodic axis must be long enough that a particle never meets two images of the same neighbour.
-  double largest = 0;
-  for (std::size_t i = 0; i < particles.owned(); ++i) largest = std::max(largest, particles.radius[i]);
-  largest = std::max(largest, futureLargest);
+  // A periodic axis must be long enough that a particle never meets two images of the same neighbour:
+  // longer than twice the largest centre distance of two touching particles, R1 + R2 for the two largest
+  // particles there can be (one large sphere among small ones may fill much of the period).
+  double largest = 0, second = 0;
+  auto consider = [&](double r) {
+    if (r > largest) std::swap(r, largest);
+    second = std::max(second, r);
+  };
+  for (std::size_t i = 0; i < particles.owned(); ++i) consider(particles.radius[i]);
+  if (futureLargest > 0) consider(futureLargest), consider(futureLargest);  // insertion may add many of these
   for (int a = 0; a < 3; ++a)
-    if (settings.topology.periodic[static_cast<std::size_t>(a)] && settings.domain.size()[a] < 4 * largest)
+    if (settings.topology.periodic[static_cast<std::size_t>(a)] && settings.domain.size()[a] <= 2 * (largest + second))
       errors.error(domain.where, std::string("the domain is too short in the periodic axis ") + char('x' + a) +
                                      ": " + formatNumber(settings.domain.size()[a]) +
-                                     " m is less than four radii of the largest particle");
+                                     " m is not more than twice the contact distance of the two largest particles (" +
+                                     formatNumber(largest + second) + " m)");
 
   // Neighbour search: the hierarchical grid pays off once sizes differ by a factor of about 3.
   double smallestRadius = largest;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "case/load_case.hpp"
+#include "engine/checkpoint.hpp"
 #include "engine/simulation.hpp"
 #include "io/output.hpp"
 #include "stages/stage.hpp"
@@ -15,7 +16,9 @@ struct RunPlan {
   std::string name;
   std::unique_ptr<Simulation> simulation;
   std::vector<std::unique_ptr<Output>> outputs;
+  std::vector<std::string> outputTypes;  // the case's type name of each output, to match them on restart
   std::vector<std::unique_ptr<Stage>> stages;
+  CheckpointPolicy checkpoints;
   std::vector<std::string> notes;  // what was chosen, for the log ("time step 1e-6 s = t_c/51")
 };
 

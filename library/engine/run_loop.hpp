@@ -1,6 +1,9 @@
 #pragma once
-// Runs a plan to its end time: steps, outputs on their triggers, a NaN watch, then the stages.
+// Runs a plan to its end time: steps, outputs on their triggers, checkpoints, a stop on request (signal),
+// then the stages and summary.json.
+#include <csignal>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "engine/build_run.hpp"
@@ -10,17 +13,26 @@ namespace dpm {
 struct RunReport {
   long steps = 0;
   std::size_t particles = 0;
-  double wallSeconds = 0;        // stepping and output
+  double wallSeconds = 0;        // stepping and output, this session
   double particleStepsPerSecond = 0;
+  int stoppedBySignal = 0;       // the signal that stopped the run early, or 0
+  std::filesystem::path lastCheckpoint;
   std::vector<std::filesystem::path> files;  // what the user should open
 };
 
 struct RunOptions {
   bool progress = false;
   long maxSteps = -1;  // stop early after this many steps (tests), -1 = run to end_time
+  // Set (by a signal handler) to the signal's number to stop after the current step with a checkpoint.
+  const volatile std::sig_atomic_t* stopRequest = nullptr;
+  const CheckpointContents* restart = nullptr;  // continue from this checkpoint instead of starting
+  CaseSource source;  // stored in every checkpoint
+  // Resident memory before the case was read (the executable and its libraries), so that summary.json
+  // can report the memory of the run itself per particle.
+  double baselineMemoryBytes = 0;
 };
 
-// Throws RunError when the run fails (non-finite state, I/O).
+// Throws RunError when the run fails (non-finite state, I/O). `folder` is the run folder.
 RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const RunOptions& options);
 
 }  // namespace dpm

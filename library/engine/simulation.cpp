@@ -18,6 +18,7 @@ Simulation::Simulation(SimulationSettings settings, SpeciesTable species, Contac
   wrapPeriodic();
   makeGhosts();
   buildNeighbourSearch();  // for largestOverlap() before the first forces
+  energy_.start = kineticEnergy() + potentialEnergy();
 }
 
 void Simulation::updateRange(double largestRadius) {
@@ -59,8 +60,16 @@ void Simulation::step() {
   wrapPeriodic();
   if (!runBoundaries_.empty() || !runInserters_.empty()) {
     particles_.clearGhosts();
-    for (auto& b : runBoundaries_) removed_ += b->duringRun(particles_, time_);
+    if (!runBoundaries_.empty()) {
+      const double before = kineticEnergy() + potentialEnergy();
+      std::size_t removedNow = 0;
+      for (auto& b : runBoundaries_) removedNow += b->duringRun(particles_, time_);
+      if (removedNow > 0) energy_.removed += before - (kineticEnergy() + potentialEnergy());
+      removed_ += removedNow;
+    }
+    const std::size_t first = particles_.owned();
     for (auto& in : runInserters_) inserted_ += in->duringRun(particles_, time_ - dt, dt, rng_);
+    for (std::size_t i = first; i < particles_.owned(); ++i) energy_.inserted += mechanicalEnergy(i);
   }
   makeGhosts();
   computeForces();
@@ -81,7 +90,11 @@ void Simulation::wrapPeriodic() {
     if (!settings_.topology.periodic[static_cast<std::size_t>(a)]) continue;
     for (std::size_t i = 0; i < particles_.owned(); ++i) {
       double& x = particles_.position[i][a];
-      if (x < lo[a] || x >= lo[a] + size[a]) x -= size[a] * std::floor((x - lo[a]) / size[a]);
+      if (x < lo[a] || x >= lo[a] + size[a]) {
+        const double shift = -size[a] * std::floor((x - lo[a]) / size[a]);
+        x += shift;
+        energy_.wrapped -= particles_.mass(i) * settings_.gravity[a] * shift;
+      }
     }
   }
 }
@@ -119,6 +132,9 @@ void Simulation::computeForces() {
   forEachCandidatePair([&](int a, int b) {
     ++candidatePairs_;
     std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+    // Most candidates are too far apart: reject them on distance alone, before anything else is looked up.
+    const double reach = p.radius[i] + p.radius[j] + reach_;
+    if ((p.position[j] - p.position[i]).squaredNorm() >= reach * reach) return;
     if (p.isGhost(i) && p.isGhost(j)) return;
     if (p.isGhost(i)) std::swap(i, j);  // i is owned from here on
     std::size_t reactionTo = j;
@@ -211,6 +227,7 @@ void Simulation::wallForces() {
         p.force[i] += r.force;
         p.torque[i] += r.torqueI;
         if (recording_) record(p.id[i], 0, static_cast<int>(w), contactPoint, c, r.force);
+        energy_.wallWork += settings_.timeStep * r.force.dot(wall.velocityAt(contactPoint));
         wall.force -= r.force;
         wall.torque -= (contactPoint - wall.reference()).cross(r.force);
       }
@@ -238,6 +255,25 @@ double Simulation::translationalEnergy() const {
   double e = 0;
   for (std::size_t i = 0; i < p.owned(); ++i) e += 0.5 * p.velocity[i].squaredNorm() / p.invMass[i];
   return e;
+}
+
+double Simulation::potentialEnergy() const {
+  double e = 0;
+  for (std::size_t i = 0; i < particles_.owned(); ++i)
+    e -= particles_.mass(i) * settings_.gravity.dot(particles_.position[i]);
+  return e;
+}
+
+double Simulation::mechanicalEnergy(std::size_t i) const {
+  const auto& p = particles_;
+  return 0.5 * p.mass(i) * p.velocity[i].squaredNorm() + 0.5 * p.angularVelocity[i].squaredNorm() / p.invInertia[i] -
+         p.mass(i) * settings_.gravity.dot(p.position[i]);
+}
+
+EnergyBalance Simulation::energyBalance() const {
+  EnergyBalance b = energy_;
+  b.now = kineticEnergy() + potentialEnergy();
+  return b;
 }
 
 double Simulation::rotationalEnergy() const {

@@ -36,6 +36,22 @@ struct SimulationSettings {
   bool hierarchicalGrid = false;
 };
 
+class BinaryReader;
+class BinaryWriter;
+
+// Where the mechanical energy (kinetic + gravitational potential) of the owned particles went, J.
+// dissipated = start + wallWork + inserted - removed + wrapped - now: the energy lost in contacts
+// (damping, friction, plastic laws) plus the elastic energy stored in the contacts at this moment.
+struct EnergyBalance {
+  double start = 0;     // at t = 0
+  double now = 0;
+  double wallWork = 0;  // done by moving walls on the particles
+  double inserted = 0;  // brought in by particles inserted during the run
+  double removed = 0;   // carried out by particles removed during the run
+  double wrapped = 0;   // potential energy jumps of particles wrapped across a periodic face along gravity
+  double dissipated() const { return start + wallWork + inserted - removed + wrapped - now; }
+};
+
 class Simulation {
  public:
   Simulation(SimulationSettings settings, SpeciesTable species, ContactTable laws,
@@ -70,6 +86,13 @@ class Simulation {
   std::uint64_t candidatePairs() const { return candidatePairs_; }
 
   double kineticEnergy() const { return translationalEnergy() + rotationalEnergy(); }  // owned particles
+  double potentialEnergy() const;  // gravitational, -m g.x summed over the owned particles
+  EnergyBalance energyBalance() const;
+
+  // Checkpoints: everything that evolves during the run, bit for bit (the case provides the rest).
+  // restoreState() is called on a simulation built from the same case; it checks what it reads.
+  void saveState(BinaryWriter& out) const;
+  void restoreState(BinaryReader& in);
   double translationalEnergy() const;
   double rotationalEnergy() const;
 
@@ -86,6 +109,7 @@ class Simulation {
 
  private:
   void wrapPeriodic();
+  double mechanicalEnergy(std::size_t i) const;
   void updateRange(double largestRadius);
   void makeGhosts();
   void computeForces();
@@ -122,6 +146,7 @@ class Simulation {
   std::mt19937_64 rng_;
   std::size_t inserted_ = 0, removed_ = 0;
   std::uint64_t candidatePairs_ = 0;
+  EnergyBalance energy_;  // accumulated terms; `now` is filled in on request
   bool recording_ = false;
   std::vector<ContactRecord> records_;
 };

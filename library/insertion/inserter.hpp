@@ -9,6 +9,8 @@
 
 namespace dpm {
 
+class BinaryReader;
+class BinaryWriter;
 class BuildContext;
 class Catalog;
 
@@ -25,6 +27,9 @@ class Inserter {
   virtual double largestRadius() const { return 0; }
   virtual double smallestRadius() const { return 0; }
   virtual std::vector<int> runTimeSpecies() const { return {}; }
+  // Checkpoints: what a run-time inserter remembers between steps.
+  virtual void saveState(BinaryWriter&) const {}
+  virtual void restoreState(BinaryReader&) {}
 };
 
 void registerInserters(Catalog& catalog);

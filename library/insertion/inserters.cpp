@@ -9,6 +9,7 @@
 #include "engine/build_context.hpp"
 #include "insertion/inserter.hpp"
 #include "insertion/size_distribution.hpp"
+#include "io/binary_stream.hpp"
 #include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 
@@ -268,6 +269,18 @@ class RateBoxInserter final : public Inserter {
       ++added;
     }
     return added;
+  }
+
+  void saveState(BinaryWriter& out) const override {
+    out.put(owed_);
+    out.put(nextRadius_);
+    out.put<std::uint64_t>(nextKind_);
+  }
+  void restoreState(BinaryReader& in) override {
+    owed_ = in.get<double>();
+    nextRadius_ = in.get<double>();
+    nextKind_ = in.getCount(common_.species.size() - 1, "species in the next particle's index");
+    if (!std::isfinite(owed_) || !std::isfinite(nextRadius_)) in.fail("the rate inserter's state is not finite");
   }
 
  private:

@@ -1,6 +1,10 @@
 #include "io/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <fstream>
 
@@ -27,6 +31,33 @@ void writeFileAtomically(const std::filesystem::path& target, const std::string&
     if (!out) throw RunError("cannot write '" + temporary.string() + "' (disk full or no permission?)");
   }
   commitFile(temporary, target);
+}
+
+void writeFileDurably(const std::filesystem::path& target, const std::string& content) {
+  const auto temporary = temporaryPathFor(target);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw RunError("cannot write '" + temporary.string() + "': " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      std::filesystem::remove(temporary);
+      throw RunError("cannot write '" + temporary.string() + "': " + why + " (disk full?)");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  const bool synced = ::fsync(fd) == 0;
+  ::close(fd);
+  if (!synced) throw RunError("cannot flush '" + temporary.string() + "' to disk: " + std::strerror(errno));
+  commitFile(temporary, target);
+  const int folder = ::open(target.parent_path().empty() ? "." : target.parent_path().c_str(), O_RDONLY | O_DIRECTORY);
+  if (folder >= 0) {
+    ::fsync(folder);  // the rename itself; best effort (some file systems refuse it)
+    ::close(folder);
+  }
 }
 
 }  // namespace dpm

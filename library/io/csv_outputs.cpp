@@ -1,38 +1,43 @@
 // Outputs 'particle_trace' and 'energy_series': CSV time series for checks and plots. The trace records
 // the full state of the first few particles (validation cases have one or two); the energy series records
-// global quantities of every particle. Rows are flushed as they are written, so a stopped run keeps them.
-#include <cstdio>
+// global quantities of every particle. Rows are flushed as they are written, so a stopped run keeps them;
+// a restart cuts the file back to its length at the checkpoint and appends from there.
 #include <fstream>
 #include <iomanip>
 
 #include "core/diagnostics.hpp"
-#include "core/trigger.hpp"
 #include "engine/build_context.hpp"
 #include "engine/simulation.hpp"
+#include "io/binary_stream.hpp"
 #include "io/output.hpp"
+#include "io/snapshot_schedule.hpp"
 #include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
 namespace {
 
+constexpr std::uint32_t kStateVersion = 1;
+// A checkpointed CSV longer than this is damage, not data (a row is ~200 bytes; 2^40 bytes is 5e9 rows).
+constexpr std::uint64_t kMaxCsvBytes = std::uint64_t{1} << 40;
+
 class CsvOutput : public Output {
  public:
-  CsvOutput(const Params& p) : every_(p.integer("every_steps")), file_(p.string("file")) {}
+  CsvOutput(const Params& p, std::string type)
+      : type_(std::move(type)), schedule_(p, {.everySteps = 1}), file_(p.string("file")) {}
 
   void open(const std::filesystem::path& folder) override {
     path_ = folder / file_;
     out_.open(path_, std::ios::trunc);
     if (!out_) throw RunError("cannot write '" + path_.string() + "'");
     out_ << std::setprecision(17) << header() << "\n";
+    flush();
   }
-  bool due(const Simulation& s) override { return s.steps() % every_ == 0; }
+  bool due(const Simulation& s) override { return schedule_.due(s); }
   void write(const Simulation& s) override {
-    if (s.steps() == lastStep_) return;
-    lastStep_ = s.steps();
+    if (!schedule_.claim(s.steps())) return;
     rows(s, out_);
-    out_.flush();
-    if (!out_) throw RunError("cannot write '" + path_.string() + "' (disk full?)");
+    flush();
   }
   std::vector<std::filesystem::path> close(const Simulation& s) override {
     write(s);
@@ -40,21 +45,63 @@ class CsvOutput : public Output {
     return {path_};
   }
 
+  void saveState(BinaryWriter& out) const override {
+    BinaryWriter state;
+    state.put<std::uint32_t>(kStateVersion);
+    schedule_.saveState(state);
+    state.put<std::uint64_t>(length_);
+    out.putSection(type_, state);
+  }
+  void resume(const std::filesystem::path& folder, BinaryReader& in) override {
+    BinaryReader state = in.section(type_);
+    if (const auto v = state.get<std::uint32_t>(); v != kStateVersion)
+      state.fail(type_ + " state version " + std::to_string(v) + ", this dpmapp reads " + std::to_string(kStateVersion));
+    schedule_.resume(state);
+    const auto length = state.getCount(kMaxCsvBytes, "bytes of CSV");
+    state.expectEnd();
+
+    path_ = folder / file_;
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path_, ec);
+    if (ec) throw RunError("cannot continue '" + path_.string() + "': " + ec.message());
+    if (size < length)
+      throw RunError("cannot continue '" + path_.string() + "': it has " + std::to_string(size) +
+                     " bytes, fewer than the " + std::to_string(length) + " it had at the checkpoint");
+    // Rows written after the checkpoint by the run that stopped are dropped; the restart writes them again.
+    std::filesystem::resize_file(path_, length, ec);
+    if (ec) throw RunError("cannot cut '" + path_.string() + "' back to its checkpoint length: " + ec.message());
+    out_.open(path_, std::ios::app);
+    if (!out_) throw RunError("cannot append to '" + path_.string() + "'");
+    out_ << std::setprecision(17);
+    length_ = length;
+  }
+
  protected:
   virtual std::string header() const = 0;
   virtual void rows(const Simulation& s, std::ostream& out) const = 0;
 
  private:
-  long every_;
+  void flush() {
+    out_.flush();
+    if (!out_) throw RunError("cannot write '" + path_.string() + "' (disk full?)");
+    // The file's size, not tellp(): in append mode (after a restart) the stream's position says nothing.
+    std::error_code ec;
+    length_ = std::filesystem::file_size(path_, ec);
+    if (ec) throw RunError("cannot write '" + path_.string() + "': " + ec.message());
+  }
+
+  std::string type_;  // names the checkpoint section
+  SnapshotSchedule schedule_;
   std::string file_;
   std::filesystem::path path_;
   std::ofstream out_;
-  long lastStep_ = -1;
+  std::uint64_t length_ = 0;  // bytes in the file after the last complete row
 };
 
 class ParticleTrace final : public CsvOutput {
  public:
-  ParticleTrace(const Params& p) : CsvOutput(p), count_(static_cast<std::size_t>(p.integer("max_particles"))) {}
+  ParticleTrace(const Params& p)
+      : CsvOutput(p, "particle_trace"), count_(static_cast<std::size_t>(p.integer("max_particles"))) {}
 
  private:
   std::string header() const override {
@@ -74,7 +121,7 @@ class ParticleTrace final : public CsvOutput {
 
 class EnergySeries final : public CsvOutput {
  public:
-  using CsvOutput::CsvOutput;
+  EnergySeries(const Params& p) : CsvOutput(p, "energy_series") {}
 
  private:
   std::string header() const override {
@@ -87,8 +134,17 @@ class EnergySeries final : public CsvOutput {
 };
 
 void commonKeys(Spec& s, const std::string& file) {
-  s.integer("every_steps", "steps between rows").byDefault("1").in(Range::atLeast(1));
+  declareScheduleKeys(s, "rows", "a row every step");
   s.string("file", "file name inside the run folder").byDefault(file);
+}
+
+template <class Csv>
+void add(Catalog& catalog, Spec s) {
+  Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext&) {
+    requirePlainFileName(p, "file");
+    requireOneSchedule(p);
+    return std::make_unique<Csv>(p);
+  });
 }
 
 }  // namespace
@@ -98,19 +154,13 @@ void registerCsvOutputs(Catalog& catalog) {
     Spec s("particle_trace", "CSV time series of the full state of the first particles (by creation order)");
     commonKeys(s, "trace.csv");
     s.integer("max_particles", "how many particles to record").byDefault("10").in(Range::atLeast(1));
-    Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext&) {
-      requirePlainFileName(p, "file");
-      return std::make_unique<ParticleTrace>(p);
-    });
+    add<ParticleTrace>(catalog, std::move(s));
   }
   {
     Spec s("energy_series",
            "CSV time series of the kinetic energies, contacts, particles and the neighbour search's candidate pairs so far");
     commonKeys(s, "energy.csv");
-    Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext&) {
-      requirePlainFileName(p, "file");
-      return std::make_unique<EnergySeries>(p);
-    });
+    add<EnergySeries>(catalog, std::move(s));
   }
 }
 

@@ -29,13 +29,14 @@ class Output {
   virtual bool needsContacts(double /*time*/, long /*step*/, double /*dt*/, bool /*last*/) const { return false; }
 
   // Checkpoint and restart: saveState() is called right after the outputs of a step were written;
-  // resume() replaces open() when a run continues from that checkpoint, in the same folder.
-  // (Defaults in output.cpp refuse; every output overrides them.)
-  virtual void saveState(BinaryWriter& out) const;
-  virtual void resume(const std::filesystem::path& folder, BinaryReader& state);
+  // resume() replaces open() when a run continues from that checkpoint, in the same folder. resume()
+  // throws FormatError on a state no output writes and RunError when a file it continues is missing.
+  virtual void saveState(BinaryWriter& out) const = 0;
+  virtual void resume(const std::filesystem::path& folder, BinaryReader& state) = 0;
 };
 
 void registerOutputs(Catalog& catalog);     // vtk
 void registerCsvOutputs(Catalog& catalog);  // particle_trace, energy_series
+void registerHdf5Output(Catalog& catalog);  // hdf5
 
 }  // namespace dpm

@@ -54,6 +54,11 @@ class Validator {
         value(Node::makeScalar(*p.defaultText, node.where), p, context, out);
       } else if (p.type == ParamType::SectionList || p.type == ParamType::ComponentList) {
         out.set(p.name, ParamsList{}, node.where);
+      } else if (p.type == ParamType::Section && !p.required) {
+        Node empty;  // an optional section left out: all its defaults
+        empty.kind = Node::Kind::Map;
+        empty.where = node.where;
+        value(empty, p, context, out);
       } else if (p.required) {
         diag_.error(node.where, "missing required key '" + p.name + "' in " + context + " (" + p.doc + ")");
       }

@@ -1,7 +1,11 @@
 #include "particles/particle_store.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_set>
+
+#include "io/binary_stream.hpp"
 
 namespace dpm {
 
@@ -76,6 +80,57 @@ std::size_t ParticleStore::addImage(std::size_t of, const Vec3& shift) {
   id[g] = id[of];
   origin[g] = of < owned_ ? static_cast<int>(of) : origin[of];
   return g;
+}
+
+void ParticleStore::saveState(BinaryWriter& out) const {
+  const auto ownedOnly = [this](const auto& values) {
+    return std::vector(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(owned_));
+  };
+  out.put<std::uint64_t>(nextId_);
+  out.putArray(ownedOnly(id));
+  out.putArray(ownedOnly(species));
+  out.putArray(ownedOnly(radius));
+  out.putArray(ownedOnly(invMass));
+  out.putArray(ownedOnly(invInertia));
+  out.putArray(ownedOnly(position));
+  out.putArray(ownedOnly(velocity));
+  out.putArray(ownedOnly(angularVelocity));
+  out.putArray(ownedOnly(force));
+  out.putArray(ownedOnly(torque));
+}
+
+void ParticleStore::restoreState(BinaryReader& in, int speciesCount) {
+  ParticleStore s;
+  s.nextId_ = in.get<std::uint64_t>();
+  s.id = in.getArray<std::uint64_t>();
+  const std::size_t n = s.id.size();
+  auto sameLength = [&](auto values, const char* name) {
+    if (values.size() != n) in.fail(std::string("particle array '") + name + "' has " + std::to_string(values.size()) +
+                                    " entries, the ids " + std::to_string(n));
+    return values;
+  };
+  s.species = sameLength(in.getArray<int>(), "species");
+  s.radius = sameLength(in.getArray<double>(), "radius");
+  s.invMass = sameLength(in.getArray<double>(), "inverse mass");
+  s.invInertia = sameLength(in.getArray<double>(), "inverse inertia");
+  s.position = sameLength(in.getArray<Vec3>(), "position");
+  s.velocity = sameLength(in.getArray<Vec3>(), "velocity");
+  s.angularVelocity = sameLength(in.getArray<Vec3>(), "angular velocity");
+  s.force = sameLength(in.getArray<Vec3>(), "force");
+  s.torque = sameLength(in.getArray<Vec3>(), "torque");
+  std::unordered_set<std::uint64_t> seen;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+    if (s.species[i] < 0 || s.species[i] >= speciesCount)
+      in.fail("particle " + std::to_string(s.id[i]) + " has an unknown species index " + std::to_string(s.species[i]));
+    if (!positive(s.radius[i]) || !positive(s.invMass[i]) || !positive(s.invInertia[i]))
+      in.fail("particle " + std::to_string(s.id[i]) + " has a radius or mass that is not a positive number");
+    if (s.id[i] >= s.nextId_ || !seen.insert(s.id[i]).second)
+      in.fail("particle id " + std::to_string(s.id[i]) + " is repeated or not below the next id");
+  }
+  s.origin.assign(n, -1);
+  s.owned_ = n;
+  *this = std::move(s);
 }
 
 }  // namespace dpm

@@ -8,6 +8,11 @@
 #include "core/vec.hpp"
 
 namespace dpm {
+class BinaryReader;
+class BinaryWriter;
+}
+
+namespace dpm {
 
 class ParticleStore {
  public:
@@ -31,6 +36,11 @@ class ParticleStore {
 
   double mass(std::size_t i) const { return 1.0 / invMass[i]; }
   std::uint64_t nextId() const { return nextId_; }
+
+  // Checkpoints: the owned particles, bit for bit, and the next id. restoreState checks what it reads
+  // (equal lengths, known species, finite positive radii and masses, unique ids below the next id).
+  void saveState(BinaryWriter& out) const;
+  void restoreState(BinaryReader& in, int speciesCount);
 
  private:
   void resize(std::size_t n);

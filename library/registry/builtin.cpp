@@ -21,6 +21,7 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerInserters(catalog);
   registerOutputs(catalog);
   registerCsvOutputs(catalog);
+  registerHdf5Output(catalog);
   registerStages(catalog);
 }
 

@@ -1,5 +1,6 @@
 #include "walls/wall.hpp"
 
+#include "io/binary_stream.hpp"
 #include "params/params.hpp"
 #include "params/spec.hpp"
 
@@ -28,6 +29,28 @@ void Wall::advance(double t, double dt) {
   }
   velocity_ = motion_.velocity(t + dt);
   angularVelocity_ = motion_.angularVelocity(t + dt);
+}
+
+void Wall::saveState(BinaryWriter& out) const {
+  out.put(reference_);
+  for (int r = 0; r < 3; ++r) out.put(Vec3(rotation_.row(r).transpose()));
+  out.put(velocity_);
+  out.put(angularVelocity_);
+  out.put(force);
+  out.put(torque);
+}
+
+void Wall::restoreState(BinaryReader& in) {
+  reference_ = in.getVec3();
+  Eigen::Matrix3d rotation;
+  for (int r = 0; r < 3; ++r) rotation.row(r) = in.getVec3().transpose();
+  if (!rotation.allFinite() || (rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-9)
+    in.fail("a wall's orientation is not a rotation");
+  rotation_ = rotation;
+  velocity_ = in.getVec3();
+  angularVelocity_ = in.getVec3();
+  force = in.getVec3();
+  torque = in.getVec3();
 }
 
 WallMotion WallMotion::fromParams(const Params& p) {

@@ -13,6 +13,8 @@
 
 namespace dpm {
 
+class BinaryReader;
+class BinaryWriter;
 class Catalog;
 class Params;
 class Spec;
@@ -54,6 +56,11 @@ class Wall {
   const Vec3& reference() const { return reference_; }
   Vec3 toWorld(const Vec3& local) const { return reference_ + rotation_ * local; }
   Vec3 directionToWorld(const Vec3& local) const { return rotation_ * local; }
+
+  // Checkpoints: position, orientation, velocities and the last force and torque, bit for bit (the
+  // motion itself is an expression of t from the case).
+  void saveState(BinaryWriter& out) const;
+  void restoreState(BinaryReader& in);
 
   // Force and torque (about the reference point) exerted on the wall by particles in the last step.
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();

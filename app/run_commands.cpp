@@ -1,0 +1,201 @@
+// dpmapp run / resume / inspect: a run in its own folder, continued from checkpoints after a stop.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "case/case_spec.hpp"
+#include "case/load_case.hpp"
+#include "commands.hpp"
+#include "core/diagnostics.hpp"
+#include "engine/build_run.hpp"
+#include "engine/checkpoint.hpp"
+#include "engine/run_loop.hpp"
+#include "engine/run_summary.hpp"
+#include "io/atomic_file.hpp"
+#include "io/binary_stream.hpp"
+#include "params/effective_case.hpp"
+#include "registry/catalog.hpp"
+
+namespace dpm::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t gStopRequest = 0;
+
+// The first SIGINT/SIGTERM asks the run to stop after this step with a checkpoint; a second one stops
+// at once (the default action), for a user who does not want to wait.
+extern "C" void onStopSignal(int signal) {
+  if (gStopRequest != 0) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  gStopRequest = signal;
+}
+
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+// What every run writes into its folder before the first step: the case as given and as understood.
+void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source) {
+  writeFileAtomically(folder / ("case." + source.format), source.text);
+  writeFileAtomically(folder / "run.yaml", effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path));
+}
+
+int execute(RunPlan& plan, const fs::path& folder, RunOptions& options, const std::string& what) {
+  fmt::print("dpmapp: {} '{}' in {}\n", what, plan.name, fs::absolute(folder).string());
+  for (const auto& note : plan.notes) fmt::print("  {}\n", note);
+  gStopRequest = 0;
+  options.stopRequest = &gStopRequest;
+  installStopHandlers();
+  const RunReport report = runToEnd(plan, folder, options);
+  if (report.stoppedBySignal) {
+    fmt::print(stderr, "stopped by signal {} at t = {:.6g} s (step {}); checkpoint {}\ncontinue with: dpmapp resume {}\n",
+               report.stoppedBySignal, plan.simulation->time(), report.steps, report.lastCheckpoint.string(),
+               folder.string());
+    return 128 + report.stoppedBySignal;
+  }
+  fmt::print("done: {} steps, {} particles, t = {:.6g} s, wall time {:.3g} s ({:.3g} particle-steps/s)\n",
+             report.steps, report.particles, plan.simulation->time(), report.wallSeconds,
+             report.particleStepsPerSecond);
+  fmt::print("outputs in {}:\n", fs::absolute(folder).string());
+  for (const auto& f : report.files) fmt::print("  {}\n", f.string());
+  return kOk;
+}
+
+// Runs `body`, turning every failure into a message and an exit code, never a crash.
+template <class Body>
+int guarded(Body&& body) {
+  try {
+    return body();
+  } catch (const CaseError& e) {
+    return reportCaseError(e);
+  } catch (const FormatError& e) {
+    fmt::print(stderr, "error: cannot restart: {}\n", e.what());
+    return kInvalidCase;
+  } catch (const RunError& e) {
+    fmt::print(stderr, "error: the run failed: {}\n", e.what());
+    return kRunFailed;
+  } catch (const std::exception& e) {  // file system and anything unforeseen
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kRunFailed;
+  }
+}
+
+int restart(const RunArguments& args) {
+  const CheckpointContents checkpoint = readCheckpointFile(args.restartFrom);
+  const fs::path folder = runFolderOf(args.restartFrom);
+  if (!args.outputFolder.empty() && fs::absolute(args.outputFolder).lexically_normal() != folder) {
+    fmt::print(stderr, "error: a restart continues in the run folder of its checkpoint ({}); leave out --output\n",
+               folder.string());
+    return kUsage;
+  }
+  const LoadedCase loaded = loadCase(args.casePath);
+  checkRestartCompatible(loaded, checkpoint);
+  RunPlan plan = buildRun(loaded);
+  RunOptions options;
+  options.progress = args.forceProgress || ::isatty(STDERR_FILENO);
+  options.maxSteps = args.maxSteps;
+  options.restart = &checkpoint;
+  options.source = CaseSource::read(args.casePath);
+  recordCase(folder, loaded, options.source);
+  return execute(plan, folder, options,
+                 fmt::format("continuing from t = {:.6g} s (step {}) of", checkpoint.time, checkpoint.step));
+}
+
+}  // namespace
+
+int runCommand(const RunArguments& args) {
+  return guarded([&] {
+    if (!args.restartFrom.empty()) return restart(args);
+    const double baseline = residentMemoryBytes();
+    const LoadedCase loaded = loadCase(args.casePath);
+    RunPlan plan = buildRun(loaded);
+    const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
+    if (fs::exists(folder) && !fs::is_empty(folder)) {
+      if (!args.overwrite) {
+        fmt::print(stderr, "error: the output folder '{}' exists and is not empty; use --overwrite to replace it, "
+                           "--output to choose another, or 'dpmapp resume {}' to continue its run\n",
+                   folder.string(), folder.string());
+        return kUsage;
+      }
+      fs::remove_all(folder);
+    }
+    fs::create_directories(folder);
+    RunOptions options;
+    options.progress = args.forceProgress || ::isatty(STDERR_FILENO);
+    options.maxSteps = args.maxSteps;
+    options.source = CaseSource::read(args.casePath);
+    options.baselineMemoryBytes = baseline;
+    recordCase(folder, loaded, options.source);
+    return execute(plan, folder, options, "running");
+  });
+}
+
+int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgress) {
+  return guarded([&] {
+    const fs::path folder = fs::absolute(folderName).lexically_normal();
+    const auto candidates = listCheckpoints(folder);
+    if (candidates.empty()) {
+      fmt::print(stderr, "error: no checkpoint in '{}' (looked for checkpoints/checkpoint_*.dpmckpt)\n",
+                 checkpointFolder(folder).string());
+      return kUsage;
+    }
+    // The newest checkpoint that reads; a damaged one is reported and skipped for the one before it.
+    std::optional<CheckpointContents> checkpoint;
+    for (const auto& file : candidates) {
+      try {
+        checkpoint = readCheckpointFile(file);
+        break;
+      } catch (const FormatError& e) {
+        fmt::print(stderr, "warning: skipping {}\n", e.what());
+      }
+    }
+    if (!checkpoint) {
+      fmt::print(stderr, "error: none of the {} checkpoints in '{}' can be read\n", candidates.size(),
+                 checkpointFolder(folder).string());
+      return kInvalidCase;
+    }
+    const LoadedCase loaded = loadCaseText(checkpoint->caseText, checkpoint->casePath,
+                                           checkpoint->caseFormat == "xml" ? CaseFormat::Xml : CaseFormat::Yaml);
+    RunPlan plan = buildRun(loaded);
+    RunOptions options;
+    options.progress = forceProgress || ::isatty(STDERR_FILENO);
+    options.maxSteps = maxSteps;
+    options.restart = &*checkpoint;
+    options.source = {checkpoint->casePath, checkpoint->caseFormat, checkpoint->caseText};
+    return execute(plan, folder, options,
+                   fmt::format("resuming from t = {:.6g} s (step {}) of", checkpoint->time, checkpoint->step));
+  });
+}
+
+int inspectCommand(const std::string& file) {
+  return guarded([&] {
+    const CheckpointContents c = readCheckpointFile(file);
+    // The digest covers every byte of the simulation state: two runs with equal digests are bit-identical.
+    std::uint64_t digest = 0xcbf29ce484222325ULL;
+    for (unsigned char ch : c.simulation) digest = (digest ^ ch) * 0x100000001b3ULL;
+    nlohmann::json outputs = nlohmann::json::array();
+    for (const auto& o : c.outputs) outputs.push_back(o.type);
+    const nlohmann::json j = {{"file", file},           {"writer", c.writer},
+                              {"case", c.casePath},      {"time", c.time},
+                              {"step", c.step},          {"state_bytes", c.simulation.size()},
+                              {"state_digest", fmt::format("{:016x}", digest)},
+                              {"outputs", outputs},      {"run_record", nlohmann::json::parse(c.runRecord, nullptr, false)}};
+    fmt::print("{}\n", j.dump(2));
+    return kOk;
+  });
+}
+
+}  // namespace dpm::app

@@ -1,0 +1,111 @@
+#include "engine/run_summary.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/build_run.hpp"
+#include "io/atomic_file.hpp"
+#include "io/binary_stream.hpp"
+
+namespace dpm {
+
+using nlohmann::json;
+
+double residentMemoryBytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0, resident = 0;
+  if (!(statm >> pages >> resident)) return 0;
+  return resident * static_cast<double>(::sysconf(_SC_PAGESIZE));
+}
+
+RunHistory RunHistory::fromJson(const std::string& text) {
+  RunHistory h;
+  if (text.empty()) return h;
+  try {
+    const json record = json::parse(text);  // named: a temporary would die before the loop body
+    for (const auto& s : record.at("segments"))
+      h.segments_.push_back({s.at("began").get<std::string>(), s.at("start_time").get<double>(),
+                             s.at("end_time").get<double>(), s.at("start_step").get<long>(),
+                             s.at("end_step").get<long>(), s.at("wall_seconds").get<double>(),
+                             s.at("ended").get<std::string>()});
+  } catch (const json::exception& e) {
+    throw FormatError(std::string("the run record in the checkpoint cannot be read: ") + e.what());
+  }
+  return h;
+}
+
+std::string RunHistory::toJson() const {
+  json segments = json::array();
+  for (const auto& s : segments_)
+    segments.push_back({{"began", s.began},
+                        {"start_time", s.startTime},
+                        {"end_time", s.endTime},
+                        {"start_step", s.startStep},
+                        {"end_step", s.endStep},
+                        {"wall_seconds", s.wallSeconds},
+                        {"ended", s.ended}});
+  return json{{"segments", segments}}.dump();
+}
+
+void RunHistory::beginSegment(double time, long step, const std::string& how) {
+  segments_.push_back({how, time, time, step, step, 0, ""});
+}
+
+void RunHistory::endSegment(double time, long step, double wallSeconds, const std::string& why) {
+  if (segments_.empty()) return;
+  auto& s = segments_.back();
+  s.endTime = time;
+  s.endStep = step;
+  s.wallSeconds = wallSeconds;
+  s.ended = why;
+}
+
+void RunHistory::reopenSegment() {
+  if (!segments_.empty()) segments_.back().ended.clear();
+}
+
+double RunHistory::totalWallSeconds() const {
+  double total = 0;
+  for (const auto& s : segments_) total += s.wallSeconds;
+  return total;
+}
+
+std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const RunPlan& plan,
+                                      const RunHistory& history, const std::string& status, double baselineMemoryBytes) {
+  const Simulation& sim = *plan.simulation;
+  const EnergyBalance e = sim.energyBalance();
+  long steps = 0;
+  for (const auto& s : history.segments()) steps += s.endStep - s.startStep;
+  const double wall = history.totalWallSeconds();
+  const double n = static_cast<double>(sim.particles().owned());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peakBytes = 1024.0 * static_cast<double>(usage.ru_maxrss);  // Linux reports kB
+  const json summary = {
+      {"dpmapp", std::string(DPM_VERSION) + " (git " + DPM_GIT_REVISION + ")"},
+      {"name", plan.name},
+      {"status", status},
+      {"time", {{"reached", sim.time()}, {"end_time", sim.settings().endTime}, {"steps", sim.steps()},
+                {"time_step", sim.settings().timeStep}}},
+      {"particles", {{"now", sim.particles().owned()}, {"inserted_during_run", sim.inserted()},
+                     {"removed_during_run", sim.removed()}, {"contacts", sim.contactCount()}}},
+      {"energy_J",
+       {{"at_start", e.start}, {"now", e.now}, {"kinetic_now", sim.kineticEnergy()},
+        {"potential_now", sim.potentialEnergy()}, {"work_by_walls", e.wallWork}, {"brought_by_insertion", e.inserted},
+        {"carried_out_by_removal", e.removed}, {"periodic_wrapping", e.wrapped},
+        {"dissipated_or_stored_in_contacts", e.dissipated()}}},
+      {"cost", {{"wall_seconds", wall}, {"steps_timed", steps},
+                {"particle_steps_per_second", wall > 0 ? static_cast<double>(steps) * n / wall : 0.0},
+                {"peak_memory_bytes", peakBytes}, {"memory_before_case_bytes", baselineMemoryBytes},
+                {"run_memory_bytes_per_particle", n > 0 ? (peakBytes - baselineMemoryBytes) / n : 0.0}}},
+      {"segments", json::parse(history.toJson())["segments"]}};
+  const auto target = folder / "summary.json";
+  writeFileAtomically(target, summary.dump(2) + "\n");
+  return target;
+}
+
+}  // namespace dpm

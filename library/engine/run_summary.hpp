@@ -1,0 +1,43 @@
+#pragma once
+// The record of a run across restarts (segments: start or restart -> checkpoint, signal or end), kept in
+// every checkpoint, and summary.json: counts, times, the energy balance and the cost of the run.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dpm {
+
+struct RunPlan;
+
+class RunHistory {
+ public:
+  struct Segment {
+    std::string began;  // "start" or "restart"
+    double startTime = 0, endTime = 0;
+    long startStep = 0, endStep = 0;
+    double wallSeconds = 0;
+    std::string ended;  // "checkpoint", "signal", "end", or "" while it runs
+  };
+  static RunHistory fromJson(const std::string& text);  // throws FormatError
+  std::string toJson() const;
+
+  void beginSegment(double time, long step, const std::string& how);
+  // Closes the current segment here; reopenSegment() continues it (a checkpoint records it as closed).
+  void endSegment(double time, long step, double wallSeconds, const std::string& why);
+  void reopenSegment();
+  long segmentStartStep() const { return segments_.empty() ? 0 : segments_.back().startStep; }
+  const std::vector<Segment>& segments() const { return segments_; }
+  double totalWallSeconds() const;
+
+ private:
+  std::vector<Segment> segments_;
+};
+
+// Writes <folder>/summary.json (atomically) and returns its path. `status`: "complete" or "interrupted".
+std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const RunPlan& plan,
+                                      const RunHistory& history, const std::string& status, double baselineMemoryBytes);
+
+// The resident memory of this process now, in bytes (Linux /proc/self/statm), or 0 if unknown.
+double residentMemoryBytes();
+
+}  // namespace dpm

@@ -1,0 +1,127 @@
+// Simulation::saveState / restoreState: the evolving state of a run for checkpoints. The case rebuilds
+// everything else (species, laws, wall shapes and motions, settings), so a checkpoint stays small and a
+// restart reads the physics from the same case the run started with.
+#include <cmath>
+#include <sstream>
+
+#include "engine/simulation.hpp"
+#include "io/binary_stream.hpp"
+
+namespace dpm {
+namespace {
+
+template <class Part>
+void saveParts(BinaryWriter& out, const char* name, const std::vector<std::unique_ptr<Part>>& parts) {
+  BinaryWriter all;
+  all.put<std::uint64_t>(parts.size());
+  for (const auto& part : parts) {
+    BinaryWriter one;
+    part->saveState(one);
+    all.putString(one.bytes());
+  }
+  out.putSection(name, all);
+}
+
+template <class Part>
+void restoreParts(BinaryReader& in, const char* name, std::vector<std::unique_ptr<Part>>& parts) {
+  BinaryReader all = in.section(name);
+  const auto n = all.get<std::uint64_t>();
+  if (n != parts.size())
+    all.fail("the checkpoint has " + std::to_string(n) + " " + name + ", the case " + std::to_string(parts.size()));
+  for (auto& part : parts) {
+    BinaryReader one(all.getBytes(), "one of the " + std::string(name));
+    part->restoreState(one);
+    one.expectEnd();
+  }
+  all.expectEnd();
+}
+
+}  // namespace
+
+void Simulation::saveState(BinaryWriter& out) const {
+  BinaryWriter clock;
+  clock.put(time_);
+  clock.put(step_);
+  clock.put(settings_.timeStep);
+  clock.put(range_);
+  clock.put(reach_);
+  clock.put<std::uint64_t>(inserted_);
+  clock.put<std::uint64_t>(removed_);
+  clock.put(candidatePairs_);
+  for (double e : {energy_.start, energy_.wallWork, energy_.inserted, energy_.removed, energy_.wrapped}) clock.put(e);
+  std::ostringstream random;
+  random << rng_;
+  clock.putString(random.str());
+  out.putSection("clock", clock);
+
+  BinaryWriter particles;
+  particles_.saveState(particles);
+  out.putSection("particles", particles);
+  BinaryWriter history;
+  history_.saveState(history);
+  out.putSection("contact_history", history);
+  saveParts(out, "walls", walls_);
+  saveParts(out, "inserters", runInserters_);
+  saveParts(out, "boundaries", runBoundaries_);
+}
+
+void Simulation::restoreState(BinaryReader& in) {
+  BinaryReader clock = in.section("clock");
+  const double time = clock.get<double>();
+  const long step = clock.get<long>();
+  const double timeStep = clock.get<double>();
+  if (!std::isfinite(time) || step < 0) clock.fail("the time or step is not valid");
+  if (timeStep != settings_.timeStep) {
+    std::ostringstream m;
+    m.precision(17);
+    m << "the checkpoint's time step " << timeStep << " s differs from the case's " << settings_.timeStep
+      << " s: the case changed something that sets the time step";
+    clock.fail(m.str());
+  }
+  const double range = clock.get<double>(), reach = clock.get<double>();
+  if (!(range >= 0) || !std::isfinite(range) || !std::isfinite(reach)) clock.fail("the interaction range is not valid");
+  const auto inserted = clock.get<std::uint64_t>(), removed = clock.get<std::uint64_t>();
+  const auto candidates = clock.get<std::uint64_t>();
+  EnergyBalance energy;
+  for (double* e : {&energy.start, &energy.wallWork, &energy.inserted, &energy.removed, &energy.wrapped})
+    *e = clock.get<double>();
+  std::istringstream random(clock.getString());
+  std::mt19937_64 rng;
+  random >> rng;
+  if (!random) clock.fail("the random-number state cannot be read");
+  clock.expectEnd();
+
+  ParticleStore particles;
+  BinaryReader particleData = in.section("particles");
+  particles.restoreState(particleData, laws_.speciesCount());
+  particleData.expectEnd();
+  // The neighbour search is sized for the largest particle the case can make; a larger one would miss contacts.
+  for (std::size_t i = 0; i < particles.owned(); ++i)
+    if (2 * particles.radius[i] + reach > range * (1 + 1e-12))
+      particleData.fail("particle " + std::to_string(particles.id[i]) + " is larger than any the case can create");
+  ContactHistory history;
+  BinaryReader historyData = in.section("contact_history");
+  history.restoreState(historyData);
+  historyData.expectEnd();
+  restoreParts(in, "walls", walls_);
+  restoreParts(in, "inserters", runInserters_);
+  restoreParts(in, "boundaries", runBoundaries_);
+
+  // All read and checked: take it over.
+  time_ = time;
+  step_ = step;
+  range_ = range;
+  reach_ = reach;
+  inserted_ = inserted;
+  removed_ = removed;
+  candidatePairs_ = candidates;
+  energy_ = energy;
+  rng_ = rng;
+  particles_ = std::move(particles);
+  history_ = std::move(history);
+  makeGhosts();
+  buildNeighbourSearch();
+  forcesReady_ = true;  // the forces of this state were saved with the particles
+}
+
+}  // namespace dpm

@@ -1,0 +1,234 @@
+#!/usr/bin/env python3
+"""The 'hdf5' output read back by an independent reader (h5py): the documented layout (docs/output-layout.md),
+units, dtypes and shapes, and values checked against other outputs and against physics.
+
+A small packing settles in a box under gravity; `dpmapp run` writes the HDF5 file, a particle trace (CSV)
+at the same moments and the final_state record. Then:
+- every group, dataset and attribute of the layout is there, with its unit, dtype and shape;
+- particle ids are unique; positions equal the trace's, and the last snapshot matches final_state.json;
+- every particle's total force is gravity plus the contact forces on it (and minus those it exerts);
+- at rest, the walls' normal forces on the packing carry its weight (within 1%).
+
+Usage: test_hdf5_layout.py <path to dpmapp> <source dir>   (run with the project's .venv python)
+"""
+import csv
+import json
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import h5py
+import numpy as np
+
+DPMAPP = pathlib.Path(sys.argv[1]).resolve()
+ROOT = pathlib.Path(sys.argv[2]).resolve()
+GRAVITY = np.array([0.0, 0.0, -9.81])
+
+# 72 beads on a lattice fall a few mm onto a frictional floor between frictionless side walls and come to
+# rest within about 0.15 s (the same packing as tests/integration/packing_case.hpp).
+CASE = """simulation:
+  end_time: 0.3 s
+  time_step: 2e-5 s
+  gravity: [0, 0, -9.81]
+  domain: {min: [0, 0, 0], max: [5 mm, 5 mm, 14 mm]}
+  seed: 3
+species:
+  - {name: glass, density: 2500}
+  - {name: smooth, density: 2500}
+contact_laws:
+  - species: [glass, glass]
+    normal: {type: linear_spring_dashpot, restitution: 0.2, contact_duration: 5e-4 s}
+    tangential: {type: linear_coulomb, stiffness: 5, friction: 0.5}
+  - species: [glass, smooth]
+    normal: {type: linear_spring_dashpot, restitution: 0.2, contact_duration: 5e-4 s}
+particles:
+  - {type: lattice, species: [glass], radius: {type: uniform, min: 0.4 mm, max: 0.5 mm}, spacing: 1.05 mm,
+     region: {min: [0.5 mm, 0.5 mm, 0.5 mm], max: [4.5 mm, 4.5 mm, 9 mm]}, random_velocity: 0.05}
+walls:
+  - {type: plane, species: glass, point: [0, 0, 0], normal: [0, 0, 1]}
+  - {type: plane, species: smooth, point: [0, 0, 0], normal: [1, 0, 0]}
+  - {type: plane, species: smooth, point: [5 mm, 0, 0], normal: [-1, 0, 0]}
+  - {type: plane, species: smooth, point: [0, 0, 0], normal: [0, 1, 0]}
+  - {type: plane, species: smooth, point: [0, 5 mm, 0], normal: [0, -1, 0]}
+outputs:
+  - {type: hdf5, file: snapshots.h5, interval: 0.05 s}
+  - {type: particle_trace, interval: 0.05 s, max_particles: 1000}
+stages:
+  - {type: final_state}
+"""
+
+PARTICLE_DATASETS = {  # name: (unit, dtype, columns)
+    "id": ("1", np.uint64, None),
+    "species": ("1", np.int32, None),
+    "radius": ("m", np.float64, None),
+    "mass": ("kg", np.float64, None),
+    "position": ("m", np.float64, 3),
+    "velocity": ("m/s", np.float64, 3),
+    "angular_velocity": ("rad/s", np.float64, 3),
+    "force": ("N", np.float64, 3),
+    "torque": ("N m", np.float64, 3),
+}
+CONTACT_DATASETS = {
+    "first": ("1", np.uint64, None),
+    "second": ("1", np.uint64, None),
+    "wall": ("1", np.int32, None),
+    "point": ("m", np.float64, 3),
+    "normal": ("1", np.float64, 3),
+    "normal_force": ("N", np.float64, 3),
+    "tangential_force": ("N", np.float64, 3),
+    "overlap": ("m", np.float64, None),
+}
+WALLS = 5
+
+
+class Hdf5Layout(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = pathlib.Path(tempfile.mkdtemp(prefix="dpm_hdf5_"))
+        case = cls.tmp / "packing.yaml"
+        case.write_text(CASE)
+        cls.out = cls.tmp / "run"
+        run = subprocess.run([str(DPMAPP), "run", str(case), "-o", str(cls.out)], capture_output=True, text=True,
+                             timeout=300)
+        if run.returncode != 0:
+            raise AssertionError(f"dpmapp run failed ({run.returncode}):\n{run.stdout}\n{run.stderr}")
+        cls.stderr = run.stderr
+        cls.file = h5py.File(cls.out / "snapshots.h5", "r")
+        cls.snapshots = [cls.file["snapshots"][name] for name in sorted(cls.file["snapshots"])]
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.file.close()
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def check_dataset(self, group, name, unit, dtype, columns, rows):
+        self.assertIn(name, group, f"{group.name} lacks {name}")
+        d = group[name]
+        self.assertEqual(d.dtype, np.dtype(dtype), d.name)
+        self.assertEqual(d.shape, (rows,) if columns is None else (rows, columns), d.name)
+        self.assertEqual(d.attrs["unit"], unit, d.name)
+        self.assertIsInstance(d.attrs["description"], str)
+        self.assertTrue(d.attrs["description"], d.name)
+
+    def test_root_attributes_and_time_series(self):
+        f = self.file
+        self.assertEqual(f.attrs["format"], "dpmapp-snapshots")
+        self.assertEqual(int(f.attrs["layout_version"]), 1)
+        self.assertRegex(f.attrs["dpmapp_version"], r"^\d+\.\d+\.\d+")
+        self.check_dataset(f, "time", "s", np.float64, None, len(self.snapshots))
+        self.check_dataset(f, "step", "1", np.int64, None, len(self.snapshots))
+        self.assertEqual(f["time"].maxshape, (None,), "/time must be extendible")
+        # t = 0, 0.05, ..., 0.3: the last scheduled snapshot is the final state, written once.
+        np.testing.assert_allclose(f["time"][:], np.arange(7) * 0.05, atol=1e-9)
+        self.assertEqual(list(f["step"][:]), [2500 * k for k in range(7)])
+        self.assertEqual(sorted(f["snapshots"]), [f"{k:06d}" for k in range(7)])
+
+    def test_every_snapshot_has_the_documented_datasets(self):
+        for k, s in enumerate(self.snapshots):
+            self.assertEqual(float(s.attrs["time"]), self.file["time"][k])
+            self.assertEqual(int(s.attrs["step"]), self.file["step"][k])
+            n = s["id"].shape[0]
+            self.assertEqual(n, 72)
+            for name, (unit, dtype, columns) in PARTICLE_DATASETS.items():
+                self.check_dataset(s, name, unit, dtype, columns, n)
+            m = s["contacts/first"].shape[0]
+            for name, (unit, dtype, columns) in CONTACT_DATASETS.items():
+                self.check_dataset(s["contacts"], name, unit, dtype, columns, m)
+        self.assertGreater(self.snapshots[-1]["contacts/first"].shape[0], 100, "the packing must have contacts")
+
+    def test_ids_are_unique_and_contacts_name_them(self):
+        for s in self.snapshots:
+            ids = s["id"][:]
+            self.assertEqual(len(np.unique(ids)), len(ids))
+            c = s["contacts"]
+            wall = c["wall"][:]
+            pair = wall < 0
+            self.assertTrue(np.isin(c["first"][:], ids).all())
+            self.assertTrue(np.isin(c["second"][:][pair], ids).all())
+            self.assertTrue((c["second"][:][~pair] == 0).all(), "'second' is 0 for wall contacts")
+            self.assertTrue(((wall >= -1) & (wall < WALLS)).all())
+            np.testing.assert_allclose(np.linalg.norm(c["normal"][:], axis=1), 1.0, rtol=1e-12)
+            self.assertTrue((c["overlap"][:] > 0).all(), "no adhesion: every recorded contact touches")
+
+    def test_positions_match_the_trace_and_the_final_state(self):
+        trace = {}
+        with open(self.out / "trace.csv") as f:
+            for row in csv.DictReader(f):
+                trace[(int(row["step"]), int(row["id"]))] = [float(row[a]) for a in ("x", "y", "z")]
+        for s in self.snapshots:
+            step = int(s.attrs["step"])
+            for i, x in zip(s["id"][:], s["position"][:]):
+                self.assertEqual(list(x), trace[(step, int(i))], f"particle {i} at step {step}")
+        final = json.loads((self.out / "final_state.json").read_text())
+        last = self.snapshots[-1]
+        self.assertEqual(int(last.attrs["step"]), final["steps"])
+        self.assertEqual(last["id"].shape[0], final["particles"])
+        x, m = last["position"][:], last["mass"][:]
+        np.testing.assert_allclose(m.sum(), final["mass"], rtol=1e-12)
+        np.testing.assert_allclose((m[:, None] * x).sum(axis=0) / m.sum(), final["centre_of_mass"], rtol=1e-12)
+        np.testing.assert_array_equal(x.min(axis=0), final["bounding_box"]["min"])
+        np.testing.assert_array_equal(x.max(axis=0), final["bounding_box"]["max"])
+
+    def test_particle_forces_are_gravity_plus_their_contact_forces(self):
+        for s in self.snapshots:
+            ids = s["id"][:]
+            index = {int(i): k for k, i in enumerate(ids)}
+            expected = s["mass"][:][:, None] * GRAVITY
+            c = s["contacts"]
+            on_first = c["normal_force"][:] + c["tangential_force"][:]
+            for first, second, wall, f in zip(c["first"][:], c["second"][:], c["wall"][:], on_first):
+                expected[index[int(first)]] += f
+                if wall < 0:
+                    expected[index[int(second)]] -= f  # the reaction
+            scale = np.abs(s["mass"][:]).max() * 9.81
+            np.testing.assert_allclose(s["force"][:], expected, rtol=0, atol=1e-9 * scale,
+                                       err_msg=f"snapshot {s.name}")
+
+    def test_walls_carry_the_weight_at_rest(self):
+        last = self.snapshots[-1]
+        speeds = np.linalg.norm(last["velocity"][:], axis=1)
+        # At rest next to the ~0.3 m/s of the fall (a bead may still roll slowly on the floor).
+        self.assertLess(speeds.max(), 1e-2, "the packing must be at rest for this check")
+        c = last["contacts"]
+        on_walls = c["wall"][:] >= 0
+        support = c["normal_force"][:][on_walls].sum(axis=0)  # on the particles, from the walls
+        weight = last["mass"][:].sum() * 9.81
+        self.assertAlmostEqual(support[2] / weight, 1.0, delta=0.01)
+        # Sideways, the side walls' pushes are balanced by the floor's friction: in total nearly nothing
+        # (0.5% of the weight here: what is left of the settling, a bead still rolling and rocking).
+        total = (c["normal_force"][:] + c["tangential_force"][:])[on_walls].sum(axis=0)
+        self.assertLess(np.hypot(total[0], total[1]), 0.02 * weight)
+        self.assertAlmostEqual(total[2] / weight, 1.0, delta=0.01)
+
+    def test_nothing_from_hdf5_on_stderr(self):
+        self.assertNotIn("HDF5", self.stderr)
+
+    def test_a_reader_holding_the_file_open_does_not_stop_the_run(self):
+        # h5py keeps a shared file lock while the file is open; the run must append regardless.
+        folder = self.tmp / "watched"
+        proc = subprocess.Popen([str(DPMAPP), "run", str(self.tmp / "packing.yaml"), "-o", str(folder)],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        watcher, seen = None, 0
+        while proc.poll() is None:
+            try:
+                watcher = watcher or h5py.File(folder / "snapshots.h5", "r")
+                seen = len(watcher["time"])  # what was complete when it was opened
+            except (OSError, KeyError):
+                watcher = None  # not there yet, or caught in the middle of a write: try again
+            time.sleep(0.001)
+        if watcher is None:
+            self.skipTest("the run ended before the file could be opened")  # not a failure of dpmapp
+        _, err = proc.communicate(timeout=60)
+        watcher.close()
+        self.assertEqual(proc.returncode, 0, err)
+        self.assertLess(seen, 7, "the reader must have held the file while snapshots were written")
+        with h5py.File(folder / "snapshots.h5", "r") as f:
+            self.assertEqual(len(f["time"]), 7)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)

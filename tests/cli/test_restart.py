@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""Checkpoint and restart, end to end through the dpmapp executable.
+
+The scene (tests/cli/cases/restart_mix.yaml) has friction and rolling springs, a periodic axis with gravity
+along it, moving walls, insertion from two species during the run and an outflow box. Every check compares
+the simulation state digest that `dpmapp inspect` prints (a hash of every byte of the saved state:
+particles, contact history, walls, inserters, random stream, clock) with the uninterrupted run's, and the
+output series with the uninterrupted run's.
+
+Usage: test_restart.py <path to dpmapp> <source dir>
+"""
+import json
+import os
+import pathlib
+import random
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+DPMAPP = pathlib.Path(sys.argv[1]).resolve()
+ROOT = pathlib.Path(sys.argv[2]).resolve()
+CASE = ROOT / "tests" / "cli" / "cases" / "restart_mix.yaml"
+END_STEP = 6000  # end_time 0.06 s / time_step 1e-5 s
+
+
+def dpmapp(*args):
+    return subprocess.run([str(DPMAPP), *map(str, args)], capture_output=True, text=True, timeout=300)
+
+
+def checkpoints(folder):
+    return sorted((folder / "checkpoints").glob("checkpoint_*.dpmckpt"))
+
+
+def digest(checkpoint):
+    r = dpmapp("inspect", checkpoint)
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    return info["step"], info["state_digest"]
+
+
+def pvd_entries(pvd):
+    return re.findall(r'<DataSet timestep="([^"]+)"[^>]*file="([^"]+)"', pvd.read_text())
+
+
+class Restart(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = pathlib.Path(tempfile.mkdtemp(prefix="dpm_restart_"))
+        cls.straight = cls.tmp / "straight"
+        r = dpmapp("run", CASE, "-o", cls.straight)
+        assert r.returncode == 0, r.stdout + r.stderr
+        cls.final = digest(checkpoints(cls.straight)[-1])
+        assert cls.final[0] == END_STEP, cls.final
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def assertSameSeries(self, folder):
+        """The restarted run's files list every snapshot once, in time order, as the straight run does."""
+        for name in ("particles.pvd", "walls.pvd"):
+            entries = pvd_entries(folder / name)
+            times = [float(t) for t, _ in entries]
+            self.assertEqual(times, sorted(times), name)
+            self.assertEqual(len({f for _, f in entries}), len(entries), f"{name} lists a file twice")
+            for _, f in entries:
+                self.assertTrue((folder / f).is_file(), f)
+            self.assertEqual(entries, pvd_entries(self.straight / name), name)
+        self.assertEqual((folder / "energy.csv").read_bytes(), (self.straight / "energy.csv").read_bytes())
+
+    def test_half_then_restart_with_later_end_time_is_bit_identical(self):
+        half_case = self.tmp / "half.yaml"
+        half_case.write_text(CASE.read_text().replace("end_time: 0.06 s", "end_time: 0.03 s"))
+        folder = self.tmp / "half"
+        r = dpmapp("run", half_case, "-o", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        last = checkpoints(folder)[-1]
+        self.assertEqual(digest(last)[0], END_STEP // 2)
+        r = dpmapp("run", CASE, "--restart", last)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(digest(checkpoints(folder)[-1]), self.final)
+        self.assertSameSeries(folder)
+        summary = json.loads((folder / "summary.json").read_text())
+        self.assertEqual([s["began"] for s in summary["segments"]], ["start", "restart"])
+        self.assertEqual(summary["status"], "complete")
+
+    def test_sigkill_at_a_random_step_then_resume_is_bit_identical(self):
+        seed = int(os.environ.get("DPM_TEST_SEED", random.randrange(1 << 30)))
+        rng = random.Random(seed)
+        folder = self.tmp / "killed"
+        proc = subprocess.Popen([str(DPMAPP), "run", CASE, "-o", folder], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        deadline = time.time() + 120
+        while not checkpoints(folder) and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.002)
+        time.sleep(rng.uniform(0, 0.15))
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        left = checkpoints(folder)
+        self.assertTrue(left, f"no checkpoint before the kill (seed {seed})")
+        killed_at = digest(left[-1])[0]
+        r = dpmapp("resume", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(digest(checkpoints(folder)[-1]), self.final,
+                         f"resumed from step {killed_at} (seed {seed}, set DPM_TEST_SEED to repeat)")
+        self.assertSameSeries(folder)
+        # Nothing half-written under a real name, no temporary file left behind by the finished run.
+        self.assertFalse([p for p in folder.rglob(".*tmp*")], "temporary files left")
+
+    def test_sigterm_writes_a_checkpoint_and_stops(self):
+        folder = self.tmp / "terminated"
+        proc = subprocess.Popen([str(DPMAPP), "run", CASE, "-o", folder], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True)
+        while not (folder / "particles.pvd").exists() and proc.poll() is None:
+            time.sleep(0.002)
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=120)
+        if proc.returncode == 0:
+            self.skipTest("the run ended before the signal arrived")  # not a failure of dpmapp
+        self.assertEqual(proc.returncode, 128 + signal.SIGTERM, err)
+        self.assertIn("dpmapp resume", err)
+        step = digest(checkpoints(folder)[-1])[0]
+        self.assertLess(step, END_STEP)
+        summary = json.loads((folder / "summary.json").read_text())
+        self.assertEqual(summary["status"], "interrupted")
+        r = dpmapp("resume", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(digest(checkpoints(folder)[-1]), self.final)
+        self.assertSameSeries(folder)
+
+    def test_damaged_truncated_and_foreign_checkpoints_are_refused(self):
+        source = checkpoints(self.straight)[-1]
+        data = source.read_bytes()
+        cases = {
+            "damaged": data[:len(data) // 2] + bytes([data[len(data) // 2] ^ 0x01]) + data[len(data) // 2 + 1:],
+            "truncated": data[: len(data) - 100],
+            "not a dpmapp checkpoint": b"hello, I am not a checkpoint\n" * 10,
+            "header is incomplete": data[:20],
+        }
+        for expected, content in cases.items():
+            with self.subTest(expected):
+                folder = self.tmp / ("bad_" + expected.replace(" ", "_"))
+                (folder / "checkpoints").mkdir(parents=True)
+                bad = folder / "checkpoints" / "checkpoint_000000001000.dpmckpt"
+                bad.write_bytes(content)
+                r = dpmapp("run", CASE, "--restart", bad)
+                self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+                self.assertIn(expected, r.stderr)
+                self.assertIn(str(bad), r.stderr)
+                self.assertNotIn("Traceback", r.stderr)
+
+    def test_resume_skips_a_damaged_newest_checkpoint(self):
+        folder = self.tmp / "fallback"
+        shutil.copytree(self.straight, folder)
+        for f in checkpoints(folder)[-1:]:
+            f.unlink()  # the run as it was one checkpoint before its end
+        newest = checkpoints(folder)[-1]
+        data = bytearray(newest.read_bytes())
+        data[-10] ^= 0xFF
+        newest.write_bytes(bytes(data))
+        r = dpmapp("resume", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("warning: skipping", r.stderr)
+        self.assertIn("damaged", r.stderr)
+        self.assertEqual(digest(checkpoints(folder)[-1]), self.final)
+
+    def test_an_unsafe_change_is_refused_with_the_key(self):
+        changed = self.tmp / "changed.yaml"
+        changed.write_text(CASE.read_text().replace("friction: 0.5", "friction: 0.6"))
+        r = dpmapp("run", changed, "--restart", checkpoints(self.straight)[0])
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("contact_laws[1].tangential.friction", r.stderr)
+        self.assertIn(f"{changed}:", r.stderr)  # file:line of the changed key
+
+    def test_run_folder_holds_the_case_the_effective_case_and_a_summary(self):
+        self.assertEqual((self.straight / "case.yaml").read_text(), CASE.read_text())
+        r = dpmapp("check", self.straight / "run.yaml")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        effective = (self.straight / "run.yaml").read_text()
+        self.assertIn("max_attempts: 100", effective)  # a default the case leaves out
+        self.assertIn("every_wall_seconds: 1800 s", effective)
+        summary = json.loads((self.straight / "summary.json").read_text())
+        self.assertEqual(summary["time"]["steps"], END_STEP)
+        p = summary["particles"]
+        self.assertEqual(p["now"], 120 + p["inserted_during_run"] - p["removed_during_run"])
+        self.assertGreater(p["inserted_during_run"], 0)
+        self.assertGreater(p["removed_during_run"], 0)
+        e = summary["energy_J"]
+        # Contacts only dissipate (or store a little): the balance's residual is positive and smaller than
+        # everything that came in.
+        self.assertGreater(e["dissipated_or_stored_in_contacts"], 0)
+        self.assertLess(e["dissipated_or_stored_in_contacts"], e["at_start"] + e["brought_by_insertion"] + abs(e["periodic_wrapping"]))
+        self.assertGreater(summary["cost"]["particle_steps_per_second"], 0)
+
+    def test_an_existing_run_folder_is_not_overwritten(self):
+        r = dpmapp("run", CASE, "-o", self.straight)
+        self.assertEqual(r.returncode, 64)
+        self.assertIn("dpmapp resume", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
