@@ -31,6 +31,11 @@ class ContactHistory {
     std::erase_if(entries_, [step](const auto& kv) { return kv.second.lastStep != step; });
   }
   std::size_t size() const { return entries_.size(); }
+  static bool isWallKey(std::uint64_t key) { return key >> 63; }
+  template <class Visit>
+  void forEach(Visit&& visit) const {
+    for (const auto& [key, e] : entries_) visit(key, e.state, e.lastStep);
+  }
 
   // Checkpoints: entries in key order, so that equal histories give equal bytes.
   void saveState(BinaryWriter& out) const {

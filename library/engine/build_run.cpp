@@ -187,6 +187,9 @@ RunPlan buildRun(const LoadedCase& loaded) {
   for (const auto& [sp, r] : future) smallestRadius = std::min(smallestRadius, r);
   const std::string search = sim.string("neighbour_search");
   settings.hierarchicalGrid = search == "hierarchical_grid" || (search == "auto" && largest >= 3 * smallestRadius);
+  // A tenth of the smallest diameter: at the benchmarks' speeds the list then lasts hundreds of steps, while
+  // it holds only about a third more pairs than touch.
+  settings.skin = 0.2 * smallestRadius;
   plan.notes.push_back(std::string("neighbour search: ") + (settings.hierarchicalGrid ? "hierarchical grid" : "linked cells") +
                        (search == "auto" ? " (auto, size ratio " + formatNumber(largest / smallestRadius) + ")" : ""));
 

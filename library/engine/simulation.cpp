@@ -17,7 +17,7 @@ Simulation::Simulation(SimulationSettings settings, SpeciesTable species, Contac
   updateRange(largest);
   wrapPeriodic();
   makeGhosts();
-  buildNeighbourSearch();  // for largestOverlap() before the first forces
+  buildNeighbourSearch();  // for largestOverlap() before the first forces; the pair list comes with them
   energy_.start = kineticEnergy() + potentialEnergy();
 }
 
@@ -26,13 +26,14 @@ void Simulation::updateRange(double largestRadius) {
   for (int a = 0; a < laws_.speciesCount(); ++a)
     for (int b = 0; b < laws_.speciesCount(); ++b) reach_ = std::max(reach_, laws_(a, b).interactionDistance());
   range_ = std::max(range_, 2 * largestRadius + reach_);
+  listValid_ = false;
 }
 
 void Simulation::buildNeighbourSearch() {
   if (settings_.hierarchicalGrid)
-    hgrid_.build(particles_.position, particles_.radius, reach_);
+    hgrid_.build(particles_.position, particles_.radius, reach_ + settings_.skin);
   else
-    cells_.build(particles_.position, range_);
+    cells_.build(particles_.position, range_ + settings_.skin);
 }
 
 void Simulation::addDuringRun(std::unique_ptr<Inserter> inserter) {
@@ -57,8 +58,46 @@ void Simulation::step() {
   time_ += dt;
   ++step_;
   checkFinite();  // one pass over the owned particles: cheap next to the forces, and stops a blow-up at once
+  // Run-time boundaries and inserters change the particles, so they come with a new list.
+  const bool runTime = !runBoundaries_.empty() || !runInserters_.empty();
+  if (runTime || !listValid_ || movedTooFar())
+    rebuildPairs(runTime, dt);
+  else
+    updateGhosts();
+  computeForces();
+  kick(0.5 * dt);
+}
+
+bool Simulation::movedTooFar() const {
+  const double limit = 0.25 * settings_.skin * settings_.skin;  // (skin/2)^2: no pair can have closed the skin
+  for (std::size_t i = 0; i < particles_.owned(); ++i)
+    if ((particles_.position[i] - referencePosition_[i]).squaredNorm() > limit) return true;
+  return false;
+}
+
+void Simulation::updateGhosts() {
+  auto& p = particles_;
+  for (std::size_t g = p.owned(); g < p.size(); ++g) {
+    const auto o = static_cast<std::size_t>(p.origin[g]);
+    p.position[g] = p.position[o] + ghostShift_[g - p.owned()];
+    p.velocity[g] = p.velocity[o];
+    p.angularVelocity[g] = p.angularVelocity[o];
+  }
+}
+
+std::unordered_map<std::uint64_t, ContactState> Simulation::touchingPairs() const {
+  std::unordered_map<std::uint64_t, ContactState> kept;
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (pairs_.touching[k])
+      kept.emplace(ContactHistory::pairKey(particles_.id[pairs_.first[k]], particles_.id[pairs_.second[k]]),
+                   pairs_.state[k]);
+  return kept;
+}
+
+void Simulation::rebuildPairs(bool runTimeChanges, double dt) {
+  const auto kept = touchingPairs();  // by ids, before any particle moves in the store
   wrapPeriodic();
-  if (!runBoundaries_.empty() || !runInserters_.empty()) {
+  if (runTimeChanges) {
     particles_.clearGhosts();
     if (!runBoundaries_.empty()) {
       const double before = kineticEnergy() + potentialEnergy();
@@ -72,8 +111,49 @@ void Simulation::step() {
     for (std::size_t i = first; i < particles_.owned(); ++i) energy_.inserted += mechanicalEnergy(i);
   }
   makeGhosts();
-  computeForces();
-  kick(0.5 * dt);
+  listPairs(kept);
+}
+
+void Simulation::listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept) {
+  auto& p = particles_;
+  referencePosition_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(p.owned()));
+  buildNeighbourSearch();
+  pairs_.clear();
+  const double skin = settings_.skin;
+  forEachCandidatePair([&](int a, int b) {
+    ++candidatePairs_;
+    std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+    const double cutoff = p.radius[i] + p.radius[j] + reach_ + skin;
+    if ((p.position[j] - p.position[i]).squaredNorm() >= cutoff * cutoff) return;
+    if (p.isGhost(i) && p.isGhost(j)) return;
+    if (p.isGhost(i)) std::swap(i, j);  // i is owned from here on
+    std::uint32_t reaction = static_cast<std::uint32_t>(j);
+    if (p.isGhost(j)) {
+      const int origin = p.origin[j];
+      if (origin >= 0) {
+        // A periodic image of a particle on this rank: the same contact is also found between the
+        // image of i and the original of j; handle it once, from the smaller id.
+        if (static_cast<std::size_t>(origin) == i || p.id[i] > p.id[j]) return;
+        reaction = static_cast<std::uint32_t>(origin);
+      } else {
+        reaction = PairList::kNoReaction;  // owned by another rank, which computes its own half
+      }
+    }
+    pairs_.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), reaction);
+    if (!kept.empty())
+      if (const auto found = kept.find(ContactHistory::pairKey(p.id[i], p.id[j])); found != kept.end()) {
+        pairs_.state.back() = found->second;
+        pairs_.touching.back() = 1;
+      }
+  });
+  listValid_ = true;
+  ++rebuilds_;
+}
+
+std::size_t Simulation::contactCount() const {
+  std::size_t n = history_.size();
+  for (auto t : pairs_.touching) n += t;
+  return n;
 }
 
 void Simulation::kick(double dt) {
@@ -101,6 +181,8 @@ void Simulation::wrapPeriodic() {
 
 void Simulation::makeGhosts() {
   particles_.clearGhosts();
+  ghostShift_.clear();
+  const double zone = range_ + settings_.skin;
   const Vec3 lo = settings_.domain.min, hi = settings_.domain.max, size = settings_.domain.size();
   // Axis by axis, imaging earlier images too, so that edges and corners get their images.
   for (int a = 0; a < 3; ++a) {
@@ -108,13 +190,16 @@ void Simulation::makeGhosts() {
     const std::size_t n = particles_.size();
     for (std::size_t i = 0; i < n; ++i) {
       Vec3 shift = Vec3::Zero();
-      if (particles_.position[i][a] < lo[a] + range_) {
+      const Vec3 alreadyShifted = particles_.isGhost(i) ? ghostShift_[i - particles_.owned()] : Vec3::Zero();
+      if (particles_.position[i][a] < lo[a] + zone) {
         shift[a] = size[a];
         particles_.addImage(i, shift);
+        ghostShift_.push_back(alreadyShifted + shift);
       }
-      if (particles_.position[i][a] >= hi[a] - range_) {
+      if (particles_.position[i][a] >= hi[a] - zone) {
         shift[a] = -size[a];
         particles_.addImage(i, shift);
+        ghostShift_.push_back(alreadyShifted + shift);
       }
     }
   }
@@ -122,47 +207,35 @@ void Simulation::makeGhosts() {
 
 void Simulation::computeForces() {
   auto& p = particles_;
+  if (!listValid_) {  // before the first step, or after the range grew
+    wrapPeriodic();
+    makeGhosts();
+    listPairs(touchingPairs());
+  }
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.force[i] = settings_.gravity / p.invMass[i];
     p.torque[i].setZero();
   }
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
   records_.clear();
-  buildNeighbourSearch();
-  forEachCandidatePair([&](int a, int b) {
-    ++candidatePairs_;
-    std::size_t i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
-    // Most candidates are too far apart: reject them on distance alone, before anything else is looked up.
-    const double reach = p.radius[i] + p.radius[j] + reach_;
-    if ((p.position[j] - p.position[i]).squaredNorm() >= reach * reach) return;
-    if (p.isGhost(i) && p.isGhost(j)) return;
-    if (p.isGhost(i)) std::swap(i, j);  // i is owned from here on
-    std::size_t reactionTo = j;
-    if (p.isGhost(j)) {
-      const int origin = p.origin[j];
-      if (origin >= 0) {
-        // A periodic image of a particle on this rank: the same contact is also found between the
-        // image of i and the original of j; handle it once, from the smaller id.
-        if (static_cast<std::size_t>(origin) == i || p.id[i] > p.id[j]) return;
-        reactionTo = static_cast<std::size_t>(origin);
-      } else {
-        reactionTo = SIZE_MAX;  // owned by another rank, which computes its own half
-      }
-    }
-    pairForce(i, j, reactionTo);
-  });
+  for (std::size_t k = 0; k < pairs_.size(); ++k) pairForce(k);
   wallForces();
   history_.dropEnded(step_);
 }
 
-void Simulation::pairForce(std::size_t i, std::size_t j, std::size_t reactionTo) {
+void Simulation::pairForce(std::size_t k) {
   auto& p = particles_;
+  const std::size_t i = pairs_.first[k], j = pairs_.second[k], reactionTo = pairs_.reactionTo[k];
   const PairLaw& law = laws_(p.species[i], p.species[j]);
   const Vec3 d = p.position[j] - p.position[i];
   const double sum = p.radius[i] + p.radius[j];
   const double reach = sum + law.interactionDistance();
   const double distanceSquared = d.squaredNorm();
-  if (distanceSquared >= reach * reach) return;
+  if (distanceSquared >= reach * reach) {
+    if (pairs_.touching[k]) pairs_.state[k] = ContactState{}, pairs_.touching[k] = 0;  // the contact ended
+    return;
+  }
+  pairs_.touching[k] = 1;
   const double distance = std::sqrt(distanceSquared);
   if (distance == 0) {
     std::ostringstream m;
@@ -186,14 +259,14 @@ void Simulation::pairForce(std::size_t i, std::size_t j, std::size_t reactionTo)
   // The state is stored as seen from the smaller id; seen from the other body only the sliding spring
   // changes sign (the rolling and twist measures are symmetric in i and j).
   const bool flip = p.id[i] > p.id[j];
-  ContactState& stored = history_.state(ContactHistory::pairKey(p.id[i], p.id[j]), step_);
+  ContactState& stored = pairs_.state[k];
   if (flip) stored.sliding = -stored.sliding;
   const ContactResult r = computeContact(law, c, stored, settings_.timeStep);
   if (flip) stored.sliding = -stored.sliding;
   p.force[i] += r.force;
   p.torque[i] += r.torqueI;
   if (recording_) record(p.id[i], p.id[j], -1, p.position[i] + c.leverI * c.normal, c, r.force);
-  if (reactionTo != SIZE_MAX) {
+  if (reactionTo != PairList::kNoReaction) {
     p.force[reactionTo] -= r.force;
     p.torque[reactionTo] += r.torqueJ;
   }

@@ -17,6 +17,7 @@
 #include "engine/contact_record.hpp"
 #include "neighbour/hierarchical_grid.hpp"
 #include "neighbour/linked_cells.hpp"
+#include "neighbour/pair_list.hpp"
 #include "particles/particle_store.hpp"
 #include "particles/species.hpp"
 #include "walls/wall.hpp"
@@ -34,6 +35,9 @@ struct SimulationSettings {
   double maxOverlapFraction = 0.5;
   // Neighbour search: linked cells, or a hierarchical grid for polydisperse packings.
   bool hierarchicalGrid = false;
+  // Verlet skin: pairs closer than contact + skin are listed and the list is kept until a particle has
+  // moved half the skin. 0 rebuilds every step.
+  double skin = 0;
 };
 
 class BinaryReader;
@@ -77,7 +81,8 @@ class Simulation {
   const ParticleStore& particles() const { return particles_; }
   const SpeciesTable& species() const { return species_; }
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
-  std::size_t contactCount() const { return history_.size(); }
+  std::size_t contactCount() const;  // particle pairs and wall contacts interacting in the last step
+  std::uint64_t listRebuilds() const { return rebuilds_; }
   // Contacts of the last force computation, if recording was asked for before it (outputs that write
   // contacts ask before the steps they write; recording costs a copy per contact, so it is off otherwise).
   void recordContacts(bool on) { recording_ = on; }
@@ -114,7 +119,14 @@ class Simulation {
   void makeGhosts();
   void computeForces();
   void kick(double dt);
-  void pairForce(std::size_t i, std::size_t j, std::size_t reactionTo);
+  void pairForce(std::size_t k);
+  // The Verlet list from the current positions (wrapped, with fresh ghosts), keeping the history of the
+  // pairs in `kept` (by pair key). `runTimeChanges` lets the run-time boundaries and inserters act first.
+  void rebuildPairs(bool runTimeChanges, double dt);
+  std::unordered_map<std::uint64_t, ContactState> touchingPairs() const;
+  void listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept);
+  bool movedTooFar() const;
+  void updateGhosts();
   void buildNeighbourSearch();
   template <class Visit>
   void forEachCandidatePair(Visit&& visit) const {
@@ -133,7 +145,12 @@ class Simulation {
   ContactTable laws_;
   std::vector<std::unique_ptr<Wall>> walls_;
   ParticleStore particles_;
-  ContactHistory history_;
+  ContactHistory history_;  // wall contacts; particle pairs keep theirs in pairs_
+  PairList pairs_;
+  std::vector<Vec3> referencePosition_;  // owned positions when the list was built
+  std::vector<Vec3> ghostShift_;         // of each ghost from its origin
+  bool listValid_ = false;
+  std::uint64_t rebuilds_ = 0;
   LinkedCells cells_;
   HierarchicalGrid hgrid_;
   double range_ = 0;  // largest centre distance at which two particles touch

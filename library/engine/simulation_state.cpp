@@ -57,9 +57,18 @@ void Simulation::saveState(BinaryWriter& out) const {
   BinaryWriter particles;
   particles_.saveState(particles);
   out.putSection("particles", particles);
+  // Pair histories live in the Verlet list; saved together with the wall contacts' under their keys.
+  ContactHistory all = history_;
+  for (const auto& [key, state] : touchingPairs()) all.state(key, step_) = state;
   BinaryWriter history;
-  history_.saveState(history);
+  all.saveState(history);
   out.putSection("contact_history", history);
+  // The list itself is rebuilt on restart from the positions it was built from, so that it is the same
+  // list (same pairs, same order, same ghosts) as the run that was saved, and the run goes on bit for bit.
+  BinaryWriter list;
+  list.putArray(referencePosition_);
+  list.put<std::uint64_t>(rebuilds_);
+  out.putSection("neighbour_list", list);
   saveParts(out, "walls", walls_);
   saveParts(out, "inserters", runInserters_);
   saveParts(out, "boundaries", runBoundaries_);
@@ -103,6 +112,15 @@ void Simulation::restoreState(BinaryReader& in) {
   BinaryReader historyData = in.section("contact_history");
   history.restoreState(historyData);
   historyData.expectEnd();
+  BinaryReader listData = in.section("neighbour_list");
+  std::vector<Vec3> reference = listData.getArray<Vec3>();
+  const auto rebuilds = listData.get<std::uint64_t>();
+  listData.expectEnd();
+  if (reference.size() != particles.owned())
+    listData.fail("the neighbour list's positions are for " + std::to_string(reference.size()) + " particles, not " +
+                  std::to_string(particles.owned()));
+  for (const auto& x : reference)
+    if (!x.allFinite()) listData.fail("a neighbour-list position is not finite");
   restoreParts(in, "walls", walls_);
   restoreParts(in, "inserters", runInserters_);
   restoreParts(in, "boundaries", runBoundaries_);
@@ -118,9 +136,23 @@ void Simulation::restoreState(BinaryReader& in) {
   energy_ = energy;
   rng_ = rng;
   particles_ = std::move(particles);
-  history_ = std::move(history);
+  std::unordered_map<std::uint64_t, ContactState> pairStates;
+  history_ = ContactHistory{};
+  history.forEach([&](std::uint64_t key, const ContactState& state, long lastStep) {
+    if (ContactHistory::isWallKey(key))
+      history_.state(key, lastStep) = state;
+    else
+      pairStates.emplace(key, state);
+  });
+  // The list as it was built: from the reference positions, then the particles where they are now.
+  std::vector<Vec3> now = particles_.position;
+  std::copy(reference.begin(), reference.end(), particles_.position.begin());
   makeGhosts();
-  buildNeighbourSearch();
+  listPairs(pairStates);
+  std::copy(now.begin(), now.end(), particles_.position.begin());
+  updateGhosts();
+  rebuilds_ = rebuilds;
+  candidatePairs_ = candidates;  // listPairs counted its own candidates
   forcesReady_ = true;  // the forces of this state were saved with the particles
 }
 
