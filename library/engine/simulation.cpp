@@ -52,15 +52,13 @@ void Simulation::ensureForces() {
 void Simulation::step() {
   ensureForces();
   const double dt = settings_.timeStep;
-  kick(0.5 * dt);
-  for (std::size_t i = 0; i < particles_.owned(); ++i) particles_.position[i] += dt * particles_.velocity[i];
+  const bool moved = kickAndDrift(dt);
   for (auto& w : walls_) w->advance(time_, dt);
   time_ += dt;
   ++step_;
-  checkFinite();  // one pass over the owned particles: cheap next to the forces, and stops a blow-up at once
   // Run-time boundaries and inserters change the particles, so they come with a new list.
   const bool runTime = !runBoundaries_.empty() || !runInserters_.empty();
-  if (runTime || !listValid_ || movedTooFar())
+  if (runTime || !listValid_ || moved)
     rebuildPairs(runTime, dt);
   else
     updateGhosts();
@@ -68,11 +66,30 @@ void Simulation::step() {
   kick(0.5 * dt);
 }
 
-bool Simulation::movedTooFar() const {
+// The first half kick and the drift in one pass over the particles (the integration is memory-bound), which
+// also watches for a non-finite state and for a particle that has moved half the skin since the list was built.
+bool Simulation::kickAndDrift(double dt) {
+  auto& p = particles_;
+  const double half = 0.5 * dt;
   const double limit = 0.25 * settings_.skin * settings_.skin;  // (skin/2)^2: no pair can have closed the skin
-  for (std::size_t i = 0; i < particles_.owned(); ++i)
-    if ((particles_.position[i] - referencePosition_[i]).squaredNorm() > limit) return true;
-  return false;
+  const bool haveReference = referencePosition_.size() == p.owned();
+  bool moved = !haveReference;
+  double sum = 0;  // NaN or infinity anywhere makes the sum non-finite: one addition per value
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    p.velocity[i] += (half * p.invMass[i]) * p.force[i];
+    p.angularVelocity[i] += (half * p.invInertia[i]) * p.torque[i];
+    p.position[i] += dt * p.velocity[i];
+    sum += p.position[i].sum() + p.velocity[i].sum() + p.angularVelocity[i].sum();
+    if (haveReference) moved = moved || (p.position[i] - referencePosition_[i]).squaredNorm() > limit;
+  }
+  if (!std::isfinite(sum)) {
+    const double time = time_;
+    const long step = step_;
+    time_ += dt, ++step_;  // name the step in which it happened
+    checkFinite();         // finds the particle (or nothing: a sum that overflowed)
+    time_ = time, step_ = step;
+  }
+  return moved;
 }
 
 void Simulation::updateGhosts() {

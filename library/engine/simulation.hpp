@@ -125,7 +125,7 @@ class Simulation {
   void rebuildPairs(bool runTimeChanges, double dt);
   std::unordered_map<std::uint64_t, ContactState> touchingPairs() const;
   void listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept);
-  bool movedTooFar() const;
+  bool kickAndDrift(double dt);  // returns whether the pair list must be rebuilt
   void updateGhosts();
   void buildNeighbourSearch();
   template <class Visit>
