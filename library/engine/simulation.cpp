@@ -15,6 +15,12 @@ Simulation::Simulation(SimulationSettings settings, SpeciesTable species, Contac
   double largest = 0;
   for (std::size_t i = 0; i < particles_.owned(); ++i) largest = std::max(largest, particles_.radius[i]);
   updateRange(largest);
+  bool spin = false;  // rolling or twist springs anywhere in the scene
+  for (int a = 0; a < laws_.speciesCount(); ++a)
+    for (int b = 0; b < laws_.speciesCount(); ++b)
+      spin = spin || laws_(a, b).rolling == RollingModel::SpringDashpotSlider ||
+             laws_(a, b).torsion == TorsionModel::SpringDashpotSlider;
+  pairs_.keepSpinHistory(spin);
   wrapPeriodic();
   makeGhosts();
   buildNeighbourSearch();  // for largestOverlap() before the first forces; the pair list comes with them
@@ -25,7 +31,8 @@ void Simulation::updateRange(double largestRadius) {
   // The largest centre distance at which two particles interact: two of the largest, plus adhesion reach.
   for (int a = 0; a < laws_.speciesCount(); ++a)
     for (int b = 0; b < laws_.speciesCount(); ++b) reach_ = std::max(reach_, laws_(a, b).interactionDistance());
-  range_ = std::max(range_, 2 * largestRadius + reach_);
+  largestRadius_ = std::max(largestRadius_, largestRadius);
+  range_ = std::max(range_, 2 * largestRadius_ + reach_);
   listValid_ = false;
 }
 
@@ -107,7 +114,7 @@ std::unordered_map<std::uint64_t, ContactState> Simulation::touchingPairs() cons
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pairs_.touching[k])
       kept.emplace(ContactHistory::pairKey(particles_.id[pairs_.first[k]], particles_.id[pairs_.second[k]]),
-                   pairs_.state[k]);
+                   pairs_.state(k));
   return kept;
 }
 
@@ -157,12 +164,15 @@ void Simulation::listPairs(const std::unordered_map<std::uint64_t, ContactState>
       }
     }
     pairs_.add(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), reaction);
-    if (!kept.empty())
-      if (const auto found = kept.find(ContactHistory::pairKey(p.id[i], p.id[j])); found != kept.end()) {
-        pairs_.state.back() = found->second;
-        pairs_.touching.back() = 1;
-      }
   });
+  pairs_.resetHistory();
+  if (!kept.empty())
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+      if (const auto found = kept.find(ContactHistory::pairKey(p.id[pairs_.first[k]], p.id[pairs_.second[k]]));
+          found != kept.end()) {
+        pairs_.setState(k, found->second);
+        pairs_.touching[k] = 1;
+      }
   listValid_ = true;
   ++rebuilds_;
 }
@@ -197,29 +207,42 @@ void Simulation::wrapPeriodic() {
 }
 
 void Simulation::makeGhosts() {
-  particles_.clearGhosts();
+  auto& p = particles_;
+  p.clearGhosts();
   ghostShift_.clear();
-  const double zone = range_ + settings_.skin;
+  ghostOrigin_.clear();
+  // A particle is imaged when it is closer to a face than the farthest partner it can have in the list:
+  // its own radius plus the largest radius, the reach and the skin. A zone per particle, so that one large
+  // particle does not make every small one a ghost.
+  const double beyondOwnRadius = largestRadius_ + reach_ + settings_.skin;
   const Vec3 lo = settings_.domain.min, hi = settings_.domain.max, size = settings_.domain.size();
-  // Axis by axis, imaging earlier images too, so that edges and corners get their images.
+  // Axis by axis, imaging earlier images too, so that edges and corners get their images. The images are
+  // listed first and then added at once, so that the store grows to exactly the size it needs.
   for (int a = 0; a < 3; ++a) {
     if (!settings_.topology.periodic[static_cast<std::size_t>(a)]) continue;
-    const std::size_t n = particles_.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec3 shift = Vec3::Zero();
-      const Vec3 alreadyShifted = particles_.isGhost(i) ? ghostShift_[i - particles_.owned()] : Vec3::Zero();
-      if (particles_.position[i][a] < lo[a] + zone) {
+    const std::size_t n = p.owned() + ghostOrigin_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t origin = k < p.owned() ? static_cast<std::uint32_t>(k) : ghostOrigin_[k - p.owned()];
+      const Vec3 already = k < p.owned() ? Vec3::Zero() : ghostShift_[k - p.owned()];
+      const double x = p.position[origin][a];  // images of earlier axes differ only in those axes
+      const double zone = p.radius[origin] + beyondOwnRadius;
+      Vec3 shift = already;
+      if (x < lo[a] + zone) {
         shift[a] = size[a];
-        particles_.addImage(i, shift);
-        ghostShift_.push_back(alreadyShifted + shift);
+        ghostOrigin_.push_back(origin);
+        ghostShift_.push_back(shift);
       }
-      if (particles_.position[i][a] >= hi[a] - zone) {
+      if (x >= hi[a] - zone) {
         shift[a] = -size[a];
-        particles_.addImage(i, shift);
-        ghostShift_.push_back(alreadyShifted + shift);
+        ghostOrigin_.push_back(origin);
+        ghostShift_.push_back(shift);
       }
     }
   }
+  // Grow with some headroom, so that the next rebuilds (a few more ghosts) do not reallocate every array.
+  const std::size_t needed = p.owned() + ghostOrigin_.size();
+  if (p.position.capacity() < needed) p.reserve(needed + needed / 16);
+  for (std::size_t g = 0; g < ghostOrigin_.size(); ++g) p.addImage(ghostOrigin_[g], ghostShift_[g]);
 }
 
 void Simulation::computeForces() {
@@ -249,7 +272,7 @@ void Simulation::pairForce(std::size_t k) {
   const double reach = sum + law.interactionDistance();
   const double distanceSquared = d.squaredNorm();
   if (distanceSquared >= reach * reach) {
-    if (pairs_.touching[k]) pairs_.state[k] = ContactState{}, pairs_.touching[k] = 0;  // the contact ended
+    if (pairs_.touching[k]) pairs_.setState(k, ContactState{}), pairs_.touching[k] = 0;  // the contact ended
     return;
   }
   pairs_.touching[k] = 1;
@@ -276,10 +299,11 @@ void Simulation::pairForce(std::size_t k) {
   // The state is stored as seen from the smaller id; seen from the other body only the sliding spring
   // changes sign (the rolling and twist measures are symmetric in i and j).
   const bool flip = p.id[i] > p.id[j];
-  ContactState& stored = pairs_.state[k];
+  ContactState stored = pairs_.state(k);
   if (flip) stored.sliding = -stored.sliding;
   const ContactResult r = computeContact(law, c, stored, settings_.timeStep);
   if (flip) stored.sliding = -stored.sliding;
+  pairs_.setState(k, stored);
   p.force[i] += r.force;
   p.torque[i] += r.torqueI;
   if (recording_) record(p.id[i], p.id[j], -1, p.position[i] + c.leverI * c.normal, c, r.force);

@@ -149,11 +149,13 @@ class Simulation {
   PairList pairs_;
   std::vector<Vec3> referencePosition_;  // owned positions when the list was built
   std::vector<Vec3> ghostShift_;         // of each ghost from its origin
+  std::vector<std::uint32_t> ghostOrigin_;
   bool listValid_ = false;
   std::uint64_t rebuilds_ = 0;
   LinkedCells cells_;
   HierarchicalGrid hgrid_;
   double range_ = 0;  // largest centre distance at which two particles touch
+  double largestRadius_ = 0;  // of any particle the scene can hold
   double reach_ = 0;  // largest surface separation at which two particles interact (adhesion)
   double time_ = 0;
   long step_ = 0;

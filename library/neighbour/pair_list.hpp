@@ -2,6 +2,7 @@
 // The Verlet list: every pair of particles closer than their contact distance plus a skin, found once by
 // the cell search and then reused for many steps, until some particle has moved more than half the skin.
 // Each pair carries its contact history, so the force loop reads it in place: no hash lookup per contact.
+// The rolling and twist springs are stored only when a law of the scene has them (pay for what is used).
 #include <cstdint>
 #include <vector>
 
@@ -9,28 +10,49 @@
 
 namespace dpm {
 
-struct PairList {
+class PairList {
+ public:
+  static constexpr std::uint32_t kNoReaction = UINT32_MAX;
   std::vector<std::uint32_t> first, second;  // particle indices; `first` is owned
   std::vector<std::uint32_t> reactionTo;     // where the reaction goes: `second`, its origin, or kNoReaction
-  std::vector<ContactState> state;           // as seen from the smaller id
   std::vector<std::uint8_t> touching;        // whether the pair interacted in the last force computation
-  static constexpr std::uint32_t kNoReaction = UINT32_MAX;
 
+  void keepSpinHistory(bool on) { spin_ = on; }
   void clear() {
     first.clear();
     second.clear();
     reactionTo.clear();
-    state.clear();
-    touching.clear();
   }
   void add(std::uint32_t i, std::uint32_t j, std::uint32_t reaction) {
     first.push_back(i);
     second.push_back(j);
     reactionTo.push_back(reaction);
-    state.emplace_back();
-    touching.push_back(0);
+  }
+  // After the pairs are added: history storage of exactly that size, every pair not touching.
+  void resetHistory() {
+    const std::size_t n = first.size();
+    touching.assign(n, 0);
+    sliding_.assign(n, Vec3::Zero());
+    rolling_.assign(spin_ ? n : 0, Vec3::Zero());
+    twist_.assign(spin_ ? n : 0, 0.0);
   }
   std::size_t size() const { return first.size(); }
+
+  ContactState state(std::size_t k) const {
+    ContactState s;
+    s.sliding = sliding_[k];
+    if (spin_) s.rolling = rolling_[k], s.twist = twist_[k];
+    return s;
+  }
+  void setState(std::size_t k, const ContactState& s) {
+    sliding_[k] = s.sliding;
+    if (spin_) rolling_[k] = s.rolling, twist_[k] = s.twist;
+  }
+
+ private:
+  bool spin_ = true;
+  std::vector<Vec3> sliding_, rolling_;
+  std::vector<double> twist_;
 };
 
 }  // namespace dpm

@@ -45,6 +45,20 @@ std::size_t ParticleStore::addOwned(const Vec3& x, const Vec3& v, double r, doub
 
 void ParticleStore::clearGhosts() { resize(owned_); }
 
+void ParticleStore::reserve(std::size_t n) {
+  position.reserve(n);
+  velocity.reserve(n);
+  angularVelocity.reserve(n);
+  force.reserve(n);
+  torque.reserve(n);
+  radius.reserve(n);
+  invMass.reserve(n);
+  invInertia.reserve(n);
+  species.reserve(n);
+  id.reserve(n);
+  origin.reserve(n);
+}
+
 void ParticleStore::removeOwned(std::size_t i) {
   if (size() != owned_) throw std::logic_error("removeOwned called while ghosts are present");
   const std::size_t last = owned_ - 1;
