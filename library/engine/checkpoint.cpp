@@ -8,6 +8,7 @@
 #include "case/load_case.hpp"
 #include "core/diagnostics.hpp"
 #include "engine/build_run.hpp"
+#include "io/atomic_file.hpp"
 #include "io/binary_stream.hpp"
 #include "params/node.hpp"
 #include "params/schema.hpp"
@@ -128,6 +129,14 @@ fs::path writeCheckpoint(const RunPlan& plan, const CaseSource& source, const st
   for (std::size_t k = static_cast<std::size_t>(std::max(keep, 1)); k < all.size(); ++k) {
     std::error_code ec;
     fs::remove(all[k], ec);  // an old checkpoint that cannot be removed is only wasted space
+  }
+  // A run killed while writing leaves its temporary file (never a file under a checkpoint's name): tidy up.
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(checkpointFolder(runFolder), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(std::string(".") + kPrefix) && name.find(".tmp") != std::string::npos &&
+        entry.path() != temporaryPathFor(file))
+      fs::remove(entry.path(), ec);
   }
   return file;
 }
