@@ -21,7 +21,7 @@ class Boundary {
  public:
   virtual ~Boundary() = default;
   virtual void configure(Topology&) const {}
-  // Called once per step after the drift, with no ghosts present. Returns how many particles it removed.
+  // Called once per step after the drift (ghosts may be present: removing drops them). Returns how many it removed.
   virtual bool actsDuringRun() const { return false; }
   virtual std::size_t duringRun(ParticleStore&, double /*t*/) { return 0; }
   // Checkpoints: what a run-time boundary remembers between steps (none of today's do).

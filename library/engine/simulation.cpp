@@ -63,10 +63,15 @@ void Simulation::step() {
   for (auto& w : walls_) w->advance(time_, dt);
   time_ += dt;
   ++step_;
-  // Run-time boundaries and inserters change the particles, so they come with a new list.
-  const bool runTime = !runBoundaries_.empty() || !runInserters_.empty();
-  if (runTime || !listValid_ || moved)
-    rebuildPairs(runTime, dt);
+  // Run-time boundaries and inserters act on the owned particles; a change drops the ghosts and the list
+  // is rebuilt (the pairs' indices refer to the store as it was before the change: keep its ids).
+  bool changed = false;
+  if (!runBoundaries_.empty() || !runInserters_.empty()) {
+    idsBefore_ = particles_.id;
+    changed = applyRunTimeChanges(dt);
+  }
+  if (changed || !listValid_ || moved)
+    rebuildPairs(changed ? idsBefore_ : particles_.id);
   else
     updateGhosts();
   computeForces();
@@ -109,31 +114,32 @@ void Simulation::updateGhosts() {
   }
 }
 
-std::unordered_map<std::uint64_t, ContactState> Simulation::touchingPairs() const {
+std::unordered_map<std::uint64_t, ContactState> Simulation::touchingPairs(const std::vector<std::uint64_t>& ids) const {
   std::unordered_map<std::uint64_t, ContactState> kept;
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pairs_.touching[k])
-      kept.emplace(ContactHistory::pairKey(particles_.id[pairs_.first[k]], particles_.id[pairs_.second[k]]),
-                   pairs_.state(k));
+      kept.emplace(ContactHistory::pairKey(ids[pairs_.first[k]], ids[pairs_.second[k]]), pairs_.state(k));
   return kept;
 }
 
-void Simulation::rebuildPairs(bool runTimeChanges, double dt) {
-  const auto kept = touchingPairs();  // by ids, before any particle moves in the store
-  wrapPeriodic();
-  if (runTimeChanges) {
-    particles_.clearGhosts();
-    if (!runBoundaries_.empty()) {
-      const double before = kineticEnergy() + potentialEnergy();
-      std::size_t removedNow = 0;
-      for (auto& b : runBoundaries_) removedNow += b->duringRun(particles_, time_);
-      if (removedNow > 0) energy_.removed += before - (kineticEnergy() + potentialEnergy());
-      removed_ += removedNow;
-    }
-    const std::size_t first = particles_.owned();
-    for (auto& in : runInserters_) inserted_ += in->duringRun(particles_, time_ - dt, dt, rng_);
-    for (std::size_t i = first; i < particles_.owned(); ++i) energy_.inserted += mechanicalEnergy(i);
+bool Simulation::applyRunTimeChanges(double dt) {
+  std::size_t removedNow = 0, insertedNow = 0;
+  if (!runBoundaries_.empty()) {
+    const double before = kineticEnergy() + potentialEnergy();
+    for (auto& b : runBoundaries_) removedNow += b->duringRun(particles_, time_);
+    if (removedNow > 0) energy_.removed += before - (kineticEnergy() + potentialEnergy());
   }
+  const std::size_t first = particles_.owned();
+  for (auto& in : runInserters_) insertedNow += in->duringRun(particles_, time_ - dt, dt, rng_);
+  for (std::size_t i = first; i < particles_.owned(); ++i) energy_.inserted += mechanicalEnergy(i);
+  removed_ += removedNow;
+  inserted_ += insertedNow;
+  return removedNow + insertedNow > 0;
+}
+
+void Simulation::rebuildPairs(const std::vector<std::uint64_t>& idsOfTheList) {
+  const auto kept = touchingPairs(idsOfTheList);
+  wrapPeriodic();
   makeGhosts();
   listPairs(kept);
 }
@@ -250,7 +256,7 @@ void Simulation::computeForces() {
   if (!listValid_) {  // before the first step, or after the range grew
     wrapPeriodic();
     makeGhosts();
-    listPairs(touchingPairs());
+    listPairs(touchingPairs(particles_.id));
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.force[i] = settings_.gravity / p.invMass[i];

@@ -122,8 +122,11 @@ class Simulation {
   void pairForce(std::size_t k);
   // The Verlet list from the current positions (wrapped, with fresh ghosts), keeping the history of the
   // pairs in `kept` (by pair key). `runTimeChanges` lets the run-time boundaries and inserters act first.
-  void rebuildPairs(bool runTimeChanges, double dt);
-  std::unordered_map<std::uint64_t, ContactState> touchingPairs() const;
+  void rebuildPairs(const std::vector<std::uint64_t>& idsOfTheList);
+  // Runs the run-time boundaries and inserters; returns whether they changed the particles.
+  bool applyRunTimeChanges(double dt);
+  // The history of the touching pairs by id pair; `ids` are the store's ids when the list was built.
+  std::unordered_map<std::uint64_t, ContactState> touchingPairs(const std::vector<std::uint64_t>& ids) const;
   void listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept);
   bool kickAndDrift(double dt);  // returns whether the pair list must be rebuilt
   void updateGhosts();
@@ -150,6 +153,7 @@ class Simulation {
   std::vector<Vec3> referencePosition_;  // owned positions when the list was built
   std::vector<Vec3> ghostShift_;         // of each ghost from its origin
   std::vector<std::uint32_t> ghostOrigin_;
+  std::vector<std::uint64_t> idsBefore_;  // buffer: the store's ids before run-time changes
   bool listValid_ = false;
   std::uint64_t rebuilds_ = 0;
   LinkedCells cells_;

@@ -59,7 +59,7 @@ void Simulation::saveState(BinaryWriter& out) const {
   out.putSection("particles", particles);
   // Pair histories live in the Verlet list; saved together with the wall contacts' under their keys.
   ContactHistory all = history_;
-  for (const auto& [key, state] : touchingPairs()) all.state(key, step_) = state;
+  for (const auto& [key, state] : touchingPairs(particles_.id)) all.state(key, step_) = state;
   BinaryWriter history;
   all.saveState(history);
   out.putSection("contact_history", history);

@@ -19,7 +19,7 @@ class Inserter {
   virtual ~Inserter() = default;
   // Before the first step.
   virtual void insert(ParticleStore& particles, BuildContext& context) = 0;
-  // During the run: called once per step, after the drift and with no ghosts present, for the step
+  // During the run: called once per step, after the drift (ghosts may be present: adding drops them), for the step
   // from t to t + dt. Returns how many particles it added.
   virtual bool actsDuringRun() const { return false; }
   virtual std::size_t duringRun(ParticleStore&, double /*t*/, double /*dt*/, std::mt19937_64&) { return 0; }

@@ -24,7 +24,7 @@ void ParticleStore::resize(std::size_t n) {
 }
 
 std::size_t ParticleStore::addOwned(const Vec3& x, const Vec3& v, double r, double density, int speciesIndex) {
-  if (size() != owned_) throw std::logic_error("addOwned called while ghosts are present");
+  clearGhosts();  // a change to the owned particles invalidates the ghosts; the engine makes new ones
   const std::size_t i = owned_;
   resize(i + 1);
   const double mass = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -60,7 +60,7 @@ void ParticleStore::reserve(std::size_t n) {
 }
 
 void ParticleStore::removeOwned(std::size_t i) {
-  if (size() != owned_) throw std::logic_error("removeOwned called while ghosts are present");
+  clearGhosts();
   const std::size_t last = owned_ - 1;
   if (i != last) {
     position[i] = position[last];

@@ -27,11 +27,11 @@ class ParticleStore {
   std::size_t size() const { return id.size(); }
   bool isGhost(std::size_t i) const { return i >= owned_; }
 
-  // Adds an owned particle with the next free id. Ghosts must have been cleared.
+  // Adds an owned particle with the next free id. Drops the ghosts (the engine makes them again).
   std::size_t addOwned(const Vec3& x, const Vec3& v, double r, double density, int speciesIndex);
   void clearGhosts();
   void reserve(std::size_t n);  // room for n particles, owned and ghosts, in every array
-  // Removes owned particle i (ghosts must have been cleared); the last owned particle takes its place.
+  // Removes owned particle i and drops the ghosts; the last owned particle takes its place.
   void removeOwned(std::size_t i);
   std::size_t addImage(std::size_t of, const Vec3& shift);  // a ghost copy of particle `of`, moved by `shift`
 
