@@ -184,8 +184,7 @@ int inspectCommand(const std::string& file) {
   return guarded([&] {
     const CheckpointContents c = readCheckpointFile(file);
     // The digest covers every byte of the simulation state: two runs with equal digests are bit-identical.
-    std::uint64_t digest = 0xcbf29ce484222325ULL;
-    for (unsigned char ch : c.simulation) digest = (digest ^ ch) * 0x100000001b3ULL;
+    const std::uint64_t digest = fnv1a64(c.simulation);
     nlohmann::json outputs = nlohmann::json::array();
     for (const auto& o : c.outputs) outputs.push_back(o.type);
     const nlohmann::json j = {{"file", file},           {"writer", c.writer},

@@ -12,15 +12,15 @@ namespace {
 constexpr char kMagic[8] = {'D', 'P', 'M', 'C', 'K', 'P', 'T', '\n'};
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8;
 
-// FNV-1a, 64 bit. Every byte step is a bijection of the running value, so any single changed byte
-// changes the result; random damage goes undetected with probability 2^-64.
-std::uint64_t checksum(std::string_view bytes) {
+}  // namespace
+
+// Every byte step is a bijection of the running value, so any single changed byte changes the result;
+// random damage goes undetected with probability 2^-64.
+std::uint64_t fnv1a64(std::string_view bytes) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
   return h;
 }
-
-}  // namespace
 
 std::string encodeCheckpoint(const CheckpointContents& c) {
   BinaryWriter payload;
@@ -62,7 +62,7 @@ std::string encodeCheckpoint(const CheckpointContents& c) {
   file.put<std::uint32_t>(kCheckpointFormatVersion);
   file.put<std::uint32_t>(0);  // flags, none yet
   file.put<std::uint64_t>(payload.bytes().size());
-  file.put<std::uint64_t>(checksum(payload.bytes()));
+  file.put<std::uint64_t>(fnv1a64(payload.bytes()));
   return file.bytes() + payload.bytes();
 }
 
@@ -83,7 +83,7 @@ CheckpointContents decodeCheckpoint(std::string_view bytes, const std::string& n
   if (payload.size() != length)
     header.fail("truncated or padded: the header announces " + std::to_string(length) + " bytes of data, the file has " +
                 std::to_string(payload.size()) + " (was the run killed while copying it?)");
-  if (verifyChecksum && checksum(payload) != expected)
+  if (verifyChecksum && fnv1a64(payload) != expected)
     header.fail("damaged: the checksum does not match the data (the file was changed after it was written)");
 
   BinaryReader in(payload, name);

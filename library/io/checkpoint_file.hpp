@@ -33,6 +33,8 @@ struct CheckpointContents {
 };
 
 std::string encodeCheckpoint(const CheckpointContents& contents);
+// FNV-1a, 64 bit: the checkpoint's checksum, and `dpmapp inspect`'s digest of a state.
+std::uint64_t fnv1a64(std::string_view bytes);
 // `name` is used in messages. Throws FormatError. `verifyChecksum` is false only for the fuzzer, so that it
 // reaches the section parser.
 CheckpointContents decodeCheckpoint(std::string_view bytes, const std::string& name, bool verifyChecksum = true);
