@@ -112,6 +112,11 @@ class BinaryReader {
     if (n > limit) fail(std::string("too many ") + of + " (" + std::to_string(n) + ", at most " + std::to_string(limit) + ")");
     return n;
   }
+  // A state's version number, which must be the one this build writes (`what` names the state in the message).
+  void expectVersion(std::uint32_t expected, const std::string& what) {
+    if (const auto v = get<std::uint32_t>(); v != expected)
+      fail(what + " state version " + std::to_string(v) + ", this dpmapp reads " + std::to_string(expected));
+  }
   [[noreturn]] void fail(const std::string& message) const { throw FormatError(what_ + ": " + message); }
 
  private:

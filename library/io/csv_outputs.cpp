@@ -54,8 +54,7 @@ class CsvOutput : public Output {
   }
   void resume(const std::filesystem::path& folder, BinaryReader& in) override {
     BinaryReader state = in.section(type_);
-    if (const auto v = state.get<std::uint32_t>(); v != kStateVersion)
-      state.fail(type_ + " state version " + std::to_string(v) + ", this dpmapp reads " + std::to_string(kStateVersion));
+    state.expectVersion(kStateVersion, type_);
     schedule_.resume(state);
     const auto length = state.getCount(kMaxCsvBytes, "bytes of CSV");
     state.expectEnd();

@@ -134,8 +134,7 @@ class Hdf5Output final : public Output {
 
   void resume(const std::filesystem::path& folder, BinaryReader& in) override {
     BinaryReader state = in.section("hdf5");
-    if (const auto v = state.get<std::uint32_t>(); v != kStateVersion)
-      state.fail("hdf5 output state version " + std::to_string(v) + ", this dpmapp reads " + std::to_string(kStateVersion));
+    state.expectVersion(kStateVersion, "hdf5 output");
     schedule_.resume(state);
     const auto count = state.getCount(kMaxSnapshots, "hdf5 snapshots");
     state.expectEnd();

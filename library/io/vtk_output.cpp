@@ -100,8 +100,7 @@ class VtkOutput final : public Output {
 
   void resume(const std::filesystem::path& folder, BinaryReader& in) override {
     BinaryReader state = in.section("vtk");
-    if (const auto v = state.get<std::uint32_t>(); v != kStateVersion)
-      state.fail("vtk output state version " + std::to_string(v) + ", this dpmapp reads " + std::to_string(kStateVersion));
+    state.expectVersion(kStateVersion, "vtk output");
     schedule_.resume(state);
     count_ = state.getCount(kMaxSnapshots, "vtk snapshots");
     std::array<std::optional<std::vector<PvdSeries::Entry>>, 3> saved;  // per series, if it was written
