@@ -5,6 +5,7 @@
 
 #include "contact/contact_kernel.hpp"
 #include "core/diagnostics.hpp"
+#include "engine/integration.hpp"
 
 namespace dpm {
 
@@ -81,27 +82,17 @@ void Simulation::step() {
 // The first half kick and the drift in one pass over the particles (the integration is memory-bound), which
 // also watches for a non-finite state and for a particle that has moved half the skin since the list was built.
 bool Simulation::kickAndDrift(double dt) {
-  auto& p = particles_;
-  const double half = 0.5 * dt;
-  const double limit = 0.25 * settings_.skin * settings_.skin;  // (skin/2)^2: no pair can have closed the skin
-  const bool haveReference = referencePosition_.size() == p.owned();
-  bool moved = !haveReference;
-  double sum = 0;  // NaN or infinity anywhere makes the sum non-finite: one addition per value
-  for (std::size_t i = 0; i < p.owned(); ++i) {
-    p.velocity[i] += (half * p.invMass[i]) * p.force[i];
-    p.angularVelocity[i] += (half * p.invInertia[i]) * p.torque[i];
-    p.position[i] += dt * p.velocity[i];
-    sum += p.position[i].sum() + p.velocity[i].sum() + p.angularVelocity[i].sum();
-    if (haveReference) moved = moved || (p.position[i] - referencePosition_[i]).squaredNorm() > limit;
-  }
-  if (!std::isfinite(sum)) {
+  const bool haveReference = referencePosition_.size() == particles_.owned();
+  const DriftResult r = halfKickAndDrift(particles_, dt, haveReference ? referencePosition_.data() : nullptr);
+  if (!std::isfinite(r.finiteSum)) {  // NaN or infinity anywhere makes the sum non-finite
     const double time = time_;
     const long step = step_;
     time_ += dt, ++step_;  // name the step in which it happened
     checkFinite();         // finds the particle (or nothing: a sum that overflowed)
     time_ = time, step_ = step;
   }
-  return moved;
+  // (skin/2)^2: until a particle has moved half the skin, no pair can have closed the skin
+  return !haveReference || r.largestMoveSq > 0.25 * settings_.skin * settings_.skin;
 }
 
 void Simulation::updateGhosts() {
@@ -189,13 +180,7 @@ std::size_t Simulation::contactCount() const {
   return n;
 }
 
-void Simulation::kick(double dt) {
-  auto& p = particles_;
-  for (std::size_t i = 0; i < p.owned(); ++i) {
-    p.velocity[i] += (dt * p.invMass[i]) * p.force[i];
-    p.angularVelocity[i] += (dt * p.invInertia[i]) * p.torque[i];
-  }
-}
+void Simulation::kick(double dt) { dpm::kick(particles_, dt); }
 
 void Simulation::wrapPeriodic() {
   const Vec3 lo = settings_.domain.min, size = settings_.domain.size();
@@ -258,10 +243,7 @@ void Simulation::computeForces() {
     makeGhosts();
     listPairs(touchingPairs(particles_.id));
   }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.force[i] = settings_.gravity / p.invMass[i];
-    p.torque[i].setZero();
-  }
+  resetForces(p, settings_.gravity);
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
   records_.clear();
   for (std::size_t k = 0; k < pairs_.size(); ++k) pairForce(k);

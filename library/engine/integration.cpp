@@ -1,0 +1,72 @@
+#include "engine/integration.hpp"
+
+#include <algorithm>
+
+#include "particles/particle_store.hpp"
+
+namespace dpm {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat arrays of doubles");
+
+namespace {
+double* flat(std::vector<Vec3>& v) { return v.data()->data(); }
+}  // namespace
+
+DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference) {
+  const std::size_t n = p.owned();
+  const double half = 0.5 * dt;
+  double* __restrict x = flat(p.position);
+  double* __restrict v = flat(p.velocity);
+  double* __restrict w = flat(p.angularVelocity);
+  const double* __restrict f = flat(p.force);
+  const double* __restrict t = flat(p.torque);
+  const double* __restrict invMass = p.invMass.data();
+  const double* __restrict invInertia = p.invInertia.data();
+  // Without reference positions, compare with the new positions themselves (moves of 0): one loop body.
+  const double* __restrict x0 = reference ? reference->data() : x;
+  double sum = 0, largest = 0;
+  for (std::size_t i = 0; i < 3 * n; i += 3) {
+    const double a = half * invMass[i / 3], b = half * invInertia[i / 3];
+    const double v0 = v[i] + a * f[i], v1 = v[i + 1] + a * f[i + 1], v2 = v[i + 2] + a * f[i + 2];
+    const double w0 = w[i] + b * t[i], w1 = w[i + 1] + b * t[i + 1], w2 = w[i + 2] + b * t[i + 2];
+    const double y0 = x[i] + dt * v0, y1 = x[i + 1] + dt * v1, y2 = x[i + 2] + dt * v2;
+    v[i] = v0, v[i + 1] = v1, v[i + 2] = v2;
+    w[i] = w0, w[i + 1] = w1, w[i + 2] = w2;
+    x[i] = y0, x[i + 1] = y1, x[i + 2] = y2;
+    sum += (y0 + y1 + y2) + (v0 + v1 + v2) + (w0 + w1 + w2);
+    const double d0 = y0 - x0[i], d1 = y1 - x0[i + 1], d2 = y2 - x0[i + 2];
+    largest = std::max(largest, d0 * d0 + d1 * d1 + d2 * d2);
+  }
+  return {sum, reference ? largest : 0.0};
+}
+
+void kick(ParticleStore& p, double h) {
+  const std::size_t n = p.owned();
+  double* __restrict v = flat(p.velocity);
+  double* __restrict w = flat(p.angularVelocity);
+  const double* __restrict f = flat(p.force);
+  const double* __restrict t = flat(p.torque);
+  const double* __restrict invMass = p.invMass.data();
+  const double* __restrict invInertia = p.invInertia.data();
+  for (std::size_t i = 0; i < 3 * n; i += 3) {
+    const double a = h * invMass[i / 3], b = h * invInertia[i / 3];
+    v[i] += a * f[i], v[i + 1] += a * f[i + 1], v[i + 2] += a * f[i + 2];
+    w[i] += b * t[i], w[i + 1] += b * t[i + 1], w[i + 2] += b * t[i + 2];
+  }
+}
+
+void resetForces(ParticleStore& p, const Vec3& gravity) {
+  const std::size_t n = p.owned();
+  double* __restrict f = flat(p.force);
+  double* __restrict t = flat(p.torque);
+  const double* __restrict invMass = p.invMass.data();
+  std::fill(t, t + 3 * n, 0.0);
+  if (gravity.isZero(0)) {
+    std::fill(f, f + 3 * n, 0.0);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) f[3 * i + c] = gravity[c] / invMass[i];
+}
+
+}  // namespace dpm
