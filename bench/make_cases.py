@@ -36,14 +36,14 @@ def box(side):
     return f"{{min: [0, 0, 0], max: [{side:.12g}, {side:.12g}, {side:.12g}]}}"
 
 
-def simulation(name, side, comment):
+def simulation(name, side, comment, extra=""):
     return f"""simulation:
   name: {name}
   end_time: 0.01 s        # 10,000 steps of 1e-6 s
   time_step: 1.0e-6 s
   domain: {box(side)}   # {comment}
   seed: 1
-
+{extra}
 """
 
 
@@ -67,6 +67,10 @@ particles:
     random_velocity: 0.1 m/s
 """
         (out / f"b1_n{n}.yaml").write_text(text)
+        # The same case through the general contact kernel (issue 5 item 4: the cost of generality).
+        general = text.replace(f"name: b1_n{n}\n", f"name: b1_n{n}_general\n").replace(
+            "  seed: 1\n", "  seed: 1\n  contact_kernel: general   # every slot read per contact, no compiled kernel\n")
+        (out / f"b1_n{n}_general.yaml").write_text(general)
     for n in (13, 25):
         side = n * 1.02e-3 * math.sqrt(2)
         text = HEADER.format(

@@ -67,28 +67,43 @@ def main():
         cases = [c for c in cases if c.stem in args.only]
     builds = [args.dpmapp.resolve()] + ([args.compare.resolve()] if args.compare else [])
     revision, now = git_revision(), datetime.datetime.now().isoformat(timespec="seconds")
-    header = (f"{'case':8} {'build':6} {'N':>6} {'steps':>6} {'wall s':>7} {'p-steps/s':>9} {'vs LIGGGHTS':>11} "
+    header = (f"{'case':14} {'build':6} {'N':>6} {'steps':>6} {'wall s':>7} {'p-steps/s':>9} {'vs LIGGGHTS':>11} "
               f"{'peak MB':>7} {'B/part':>6} {'KE0 J':>10} {'KE1/KE0':>8} {'ref':>6}")
     print(header)
+    # A case's twin through the general contact kernel (b1_n20_general) runs interleaved with it, so that
+    # the cost of generality is measured under the same machine noise.
+    twins = {c.stem: c for c in cases if c.stem.endswith("_general")}
     with tempfile.TemporaryDirectory(prefix="dpm_bench_") as tmp, args.log.open("a") as log:
-        for case in cases:
+        for case in (c for c in cases if not c.stem.endswith("_general")):
+            variants = [(name, dpmapp, case) for name, dpmapp in zip("AB", builds)]
+            twin = twins.pop(case.stem + "_general", None)
+            if twin:
+                variants.append(("A", builds[0], twin))
             best = {}
             for _ in range(args.repeat):
-                for b, dpmapp in enumerate(builds):  # interleaved, so that machine noise hits both alike
-                    r = run_once(dpmapp, case, pathlib.Path(tmp))
-                    if b not in best or r["wall"] < best[b]["wall"]:
-                        best[b] = r
-            for b, r in best.items():
+                for v, (_, dpmapp, c) in enumerate(variants):  # interleaved, so that noise hits all alike
+                    r = run_once(dpmapp, c, pathlib.Path(tmp))
+                    if v not in best or r["wall"] < best[v]["wall"]:
+                        best[v] = r
+            for v, (name, dpmapp, c) in enumerate(variants):
+                r = best[v]
                 rate = r["particles"] * r["steps"] / r["wall"]
-                vs = f"{rate / LIGGGHTS[case.stem]:.2f}x" if case.stem in LIGGGHTS else "-"
+                base = c.stem.removesuffix("_general")  # the same physics through the general kernel
+                vs = f"{rate / LIGGGHTS[base]:.2f}x" if base in LIGGGHTS else "-"
                 ratio = r["ke_last"] / r["ke_first"]
-                ref = f"{KE_RATIO[case.stem]:.4g}" if case.stem in KE_RATIO else "-"
-                name = "A" if b == 0 else "B"
-                print(f"{case.stem:8} {name:6} {r['particles']:6d} {r['steps']:6d} {r['wall']:7.2f} {rate:9.3g} {vs:>11} "
+                ref = f"{KE_RATIO[base]:.4g}" if base in KE_RATIO else "-"
+                print(f"{c.stem:14} {name:6} {r['particles']:6d} {r['steps']:6d} {r['wall']:7.2f} {rate:9.3g} {vs:>11} "
                       f"{r['peak_mb']:7.1f} {r['bytes_per_particle']:6.0f} {r['ke_first']:10.4g} {ratio:8.4f} {ref:>6}",
                       flush=True)
-                log.write(json.dumps({"date": now, "git": revision, "build": str(builds[b]), "case": case.stem,
+                log.write(json.dumps({"date": now, "git": revision, "build": str(dpmapp), "case": c.stem,
                                       "repeat": args.repeat, "particle_steps_per_second": rate, **r}) + "\n")
+            if twin:
+                extra = best[len(variants) - 1]["wall"] / best[0]["wall"] - 1
+                same = best[len(variants) - 1]["ke_last"] == best[0]["ke_last"]
+                print(f"{'':14} general kernel costs {100 * extra:+.1f}% against the compiled one "
+                      f"(issue 5: at most +5%); final KE {'identical' if same else 'DIFFERS'}", flush=True)
+        for twin in twins.values():  # asked for without its compiled case
+            print(f"{twin.stem}: run it together with {twin.stem.removesuffix('_general')}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -27,6 +27,12 @@ Spec simulationSpec() {
            "how contacts are found; auto takes the hierarchical grid when the largest radius is at least 3 times the "
            "smallest (including particles inserted during the run)")
       .byDefault("auto");
+  s.choice("contact_kernel", {"auto", "general"},
+           "auto: particle pairs use a force kernel compiled for the scene's contact law when one exists (linear "
+           "spring-dashpot with Coulomb friction or without friction; Hertz with Mindlin); general: the kernel that "
+           "reads every slot for each contact. The results are the same bit for bit; 'general' is there to "
+           "measure the cost of generality")
+      .byDefault("auto");
   s.integer("seed", "seed of the random number generator (same seed, same run)").byDefault("1").in(Range::atLeast(0));
   return s;
 }

@@ -34,13 +34,46 @@ struct ContactResult {
   double normalForce;            // along -normal on i, positive = repulsive
 };
 
+// Which slots a contact law has. `AnySlots` reads them from the law for every contact (any scene);
+// `FixedSlots` fixes them at compile time, so that a kernel made for a scene's one slot set has no branch,
+// and computes nothing, for the slots it does not use. Both give the same numbers, bit for bit.
+struct AnySlots {
+  static NormalModel normal(const PairLaw& l) { return l.normal; }
+  static TangentialModel tangential(const PairLaw& l) { return l.tangential; }
+  static RollingModel rolling(const PairLaw& l) { return l.rolling; }
+  static TorsionModel torsion(const PairLaw& l) { return l.torsion; }
+  static AdhesionModel adhesion(const PairLaw& l) { return l.adhesion; }
+  static constexpr bool kMaySpin = true;  // rolling or twist springs may be stored
+};
+
+template <NormalModel N, TangentialModel T, RollingModel R = RollingModel::None, TorsionModel O = TorsionModel::None,
+          AdhesionModel A = AdhesionModel::None>
+struct FixedSlots {
+  static constexpr NormalModel normal(const PairLaw&) { return N; }
+  static constexpr TangentialModel tangential(const PairLaw&) { return T; }
+  static constexpr RollingModel rolling(const PairLaw&) { return R; }
+  static constexpr TorsionModel torsion(const PairLaw&) { return O; }
+  static constexpr AdhesionModel adhesion(const PairLaw&) { return A; }
+  static constexpr bool kMaySpin = R == RollingModel::SpringDashpotSlider || O == TorsionModel::SpringDashpotSlider;
+  static bool matches(const PairLaw& l) {
+    return l.normal == N && l.tangential == T && l.rolling == R && l.torsion == O && l.adhesion == A;
+  }
+};
+
+// Largest surface separation at which the pair interacts.
+template <class Slots>
+double interactionDistance(const PairLaw& law) {
+  return Slots::adhesion(law) == AdhesionModel::LinearReversible ? law.interactionDistance() : 0.0;
+}
+
 namespace detail {
 // Keeps a spring in the current tangent plane (the contact rotates), preserving its length.
 inline void rotateIntoTangentPlane(Vec3& spring, const Vec3& n) {
-  const double length = spring.norm();
+  const double lengthSquared = spring.squaredNorm();
+  if (lengthSquared == 0) return;  // a new contact: nothing to rotate
   spring -= spring.dot(n) * n;
-  const double projected = spring.norm();
-  if (projected > 0) spring *= length / projected;
+  const double projectedSquared = spring.squaredNorm();
+  if (projectedSquared > 0) spring *= std::sqrt(lengthSquared / projectedSquared);
 }
 
 // A spring-dashpot-slider: returns the force -k s - g v, capped at `limit`; a capped spring is shortened
@@ -48,22 +81,23 @@ inline void rotateIntoTangentPlane(Vec3& spring, const Vec3& n) {
 inline Vec3 springSlider(Vec3& spring, const Vec3& velocity, double k, double g, double limit, double dt) {
   spring += velocity * dt;
   Vec3 f = -k * spring - g * velocity;
-  const double size = f.norm();
-  if (size > limit) {
-    f *= limit / size;
+  const double sizeSquared = f.squaredNorm();
+  if (sizeSquared > limit * limit) {  // sliding (a root only then)
+    f *= limit / std::sqrt(sizeSquared);
     spring = k > 0 ? Vec3(-(f + g * velocity) / k) : Vec3::Zero();
   }
   return f;
 }
 }  // namespace detail
 
+template <class Slots = AnySlots>
 inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c, ContactState& state, double dt) {
   const Vec3& n = c.normal;
   const double overlapRate = c.relativeVelocity.dot(n);
   double fn = 0;        // elastic + dissipative normal force (positive = repulsive)
   double kTangent = 0;  // current tangential stiffness
   if (c.overlap > 0) {
-    if (law.normal == NormalModel::LinearSpringDashpot) {
+    if (Slots::normal(law) == NormalModel::LinearSpringDashpot) {
       const double k = law.perReducedMass ? law.normalStiffness * c.reducedMass : law.normalStiffness;
       const double g = law.perReducedMass ? law.normalDamping * c.reducedMass : law.normalDamping;
       fn = k * c.overlap + g * overlapRate;
@@ -74,19 +108,19 @@ inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c
       // (4/3) kn; with kn itself the measured restitution comes out 0.05 too high (validation/hertz_chung_ooi).
       fn = (2.0 / 3.0) * kn * c.overlap + law.tsujiAlpha * std::sqrt(4.0 / 3.0 * c.reducedMass * kn) * overlapRate;
     }
-    if (law.tangential == TangentialModel::LinearCoulomb) kTangent = law.tangentialStiffness;
-    if (law.tangential == TangentialModel::Mindlin)
+    if (Slots::tangential(law) == TangentialModel::LinearCoulomb) kTangent = law.tangentialStiffness;
+    if (Slots::tangential(law) == TangentialModel::Mindlin)
       kTangent = 8 * law.effectiveShearModulus * std::sqrt(c.reducedRadius * c.overlap);
   }
   double adhesion = 0;
-  if (law.adhesion == AdhesionModel::LinearReversible)
+  if (Slots::adhesion(law) == AdhesionModel::LinearReversible)
     adhesion = c.overlap > 0 ? law.adhesionForce
                              : std::max(0.0, law.adhesionForce + law.adhesionStiffness * c.overlap);
   ContactResult r{-(fn - adhesion) * n, Vec3::Zero(), Vec3::Zero(), fn - adhesion};
   if (c.overlap <= 0) return r;  // in adhesion range only: no friction, no rolling, no torsion
   const double limitScale = std::abs(fn);
 
-  if (law.tangential != TangentialModel::None) {
+  if (Slots::tangential(law) != TangentialModel::None) {
     detail::rotateIntoTangentPlane(state.sliding, n);
     const Vec3 tangentialVelocity = c.relativeVelocity - overlapRate * n;
     const Vec3 ft = detail::springSlider(state.sliding, tangentialVelocity, kTangent, 0, law.friction * limitScale, dt);
@@ -95,7 +129,7 @@ inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c
     r.torqueI += c.leverI * nxFt;
     r.torqueJ += c.leverJ * nxFt;
   }
-  if (law.rolling == RollingModel::SpringDashpotSlider) {
+  if (Slots::rolling(law) == RollingModel::SpringDashpotSlider) {
     detail::rotateIntoTangentPlane(state.rolling, n);
     const Vec3 rollingVelocity = c.reducedRadius * c.relativeAngularVelocity.cross(n);
     const Vec3 fr = detail::springSlider(state.rolling, rollingVelocity - rollingVelocity.dot(n) * n,
@@ -104,7 +138,7 @@ inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c
     r.torqueI += torque;
     r.torqueJ -= torque;
   }
-  if (law.rolling == RollingModel::ConstantTorque) {
+  if (Slots::rolling(law) == RollingModel::ConstantTorque) {
     Vec3 rollingVelocity = c.reducedRadius * c.relativeAngularVelocity.cross(n);
     rollingVelocity -= rollingVelocity.dot(n) * n;
     const double speed = std::max(rollingVelocity.norm(), law.rollingRegularisation);
@@ -113,7 +147,7 @@ inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c
     r.torqueI += torque;
     r.torqueJ -= torque;
   }
-  if (law.torsion == TorsionModel::SpringDashpotSlider) {
+  if (Slots::torsion(law) == TorsionModel::SpringDashpotSlider) {
     const double spin = c.relativeAngularVelocity.dot(n);
     state.twist += spin * dt;
     double m = -law.torsionStiffness * state.twist - law.torsionDamping * spin;

@@ -190,12 +190,14 @@ RunPlan buildRun(const LoadedCase& loaded) {
   // A tenth of the smallest diameter: at the benchmarks' speeds the list then lasts hundreds of steps, while
   // it holds only about a third more pairs than touch.
   settings.skin = 0.2 * smallestRadius;
+  settings.generalContactKernel = sim.string("contact_kernel") == "general";
   plan.notes.push_back(std::string("neighbour search: ") + (settings.hierarchicalGrid ? "hierarchical grid" : "linked cells") +
                        (search == "auto" ? " (auto, size ratio " + formatNumber(largest / smallestRadius) + ")" : ""));
 
   const std::size_t count = particles.owned();
   plan.simulation = std::make_unique<Simulation>(settings, std::move(species), std::move(laws), std::move(walls),
                                                  std::move(particles));
+  plan.notes.push_back("contact kernel: " + plan.simulation->contactKernelName());
   // Its own random stream, so that adding a run-time inserter does not change the initial scene.
   plan.simulation->seedRunRandom(static_cast<std::uint64_t>(sim.integer("seed")) ^ 0x9E3779B97F4A7C15ULL);
   for (auto& b : runBoundaries) plan.simulation->addDuringRun(std::move(b));

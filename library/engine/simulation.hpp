@@ -38,6 +38,9 @@ struct SimulationSettings {
   // Verlet skin: pairs closer than contact + skin are listed and the list is kept until a particle has
   // moved half the skin. 0 rebuilds every step.
   double skin = 0;
+  // Use the contact kernel that reads every slot at run time even where one compiled for the scene's slot
+  // set exists (the results are the same bit for bit; this is there to measure what generality costs).
+  bool generalContactKernel = false;
 };
 
 class BinaryReader;
@@ -83,6 +86,7 @@ class Simulation {
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
   std::size_t contactCount() const;  // particle pairs and wall contacts interacting in the last step
   std::uint64_t listRebuilds() const { return rebuilds_; }
+  std::string contactKernelName() const;  // which compiled force kernel the particle pairs use
   // Contacts of the last force computation, if recording was asked for before it (outputs that write
   // contacts ask before the steps they write; recording costs a copy per contact, so it is off otherwise).
   void recordContacts(bool on) { recording_ = on; }
@@ -119,7 +123,13 @@ class Simulation {
   void makeGhosts();
   void computeForces();
   void kick(double dt);
-  void pairForce(std::size_t k);
+  // The force loop over the pair list, for a slot set (contact_kernel.hpp: AnySlots or FixedSlots).
+  template <class Slots>
+  void pairForces();
+  // Which compiled kernel the particle pairs use: the one for the slot set of every law between the
+  // species present, or the general one.
+  enum class Kernel { General, LinearCoulomb, LinearFrictionless, HertzMindlin };
+  Kernel chooseKernel() const;
   // The Verlet list from the current positions (wrapped, with fresh ghosts), keeping the history of the
   // pairs in `kept` (by pair key). `runTimeChanges` lets the run-time boundaries and inserters act first.
   void rebuildPairs(const std::vector<std::uint64_t>& idsOfTheList);
@@ -155,6 +165,7 @@ class Simulation {
   std::vector<std::uint32_t> ghostOrigin_;
   std::vector<std::uint64_t> idsBefore_;  // buffer: the store's ids before run-time changes
   bool listValid_ = false;
+  Kernel kernel_ = Kernel::General;
   std::uint64_t rebuilds_ = 0;
   LinkedCells cells_;
   HierarchicalGrid hgrid_;

@@ -18,6 +18,7 @@ class PairList {
   std::vector<std::uint8_t> touching;        // whether the pair interacted in the last force computation
 
   void keepSpinHistory(bool on) { spin_ = on; }
+  bool keepsSpinHistory() const { return spin_; }
   void clear() {
     first.clear();
     second.clear();
@@ -48,6 +49,11 @@ class PairList {
     sliding_[k] = s.sliding;
     if (spin_) rolling_[k] = s.rolling, twist_[k] = s.twist;
   }
+
+ // The history arrays, for the force loop (rolling and twist are empty without spin history).
+  Vec3* sliding() { return sliding_.data(); }
+  Vec3* rolling() { return rolling_.data(); }
+  double* twist() { return twist_.data(); }
 
  private:
   bool spin_ = true;
