@@ -159,9 +159,11 @@ void Simulation::listPairs(const std::unordered_map<std::uint64_t, ContactState>
     if (p.isGhost(j)) {
       const int origin = p.origin[j];
       if (origin >= 0) {
-        // A periodic image of a particle on this rank: the same contact is also found between the
-        // image of i and the original of j; handle it once, from the smaller id.
-        if (static_cast<std::size_t>(origin) == i || p.id[i] > p.id[j]) return;
+        // A periodic image of a particle on this rank. The image of the larger particle of a pair always
+        // exists (makeGhosts); that of the smaller may too. Take the pair from the larger one's image, and
+        // between equal radii (both images exist) from the smaller id.
+        if (static_cast<std::size_t>(origin) == i) return;
+        if (p.radius[j] < p.radius[i] || (p.radius[j] == p.radius[i] && p.id[i] > p.id[j])) return;
         reaction = static_cast<std::uint32_t>(origin);
       } else {
         reaction = PairList::kNoReaction;  // owned by another rank, which computes its own half
@@ -210,10 +212,12 @@ void Simulation::makeGhosts() {
   p.clearGhosts();
   ghostShift_.clear();
   ghostOrigin_.clear();
-  // A particle is imaged when it is closer to a face than the farthest partner it can have in the list:
-  // its own radius plus the largest radius, the reach and the skin. A zone per particle, so that one large
-  // particle does not make every small one a ghost.
-  const double beyondOwnRadius = largestRadius_ + reach_ + settings_.skin;
+  // One-sided images: a particle is imaged when it is closer to a face than the farthest partner no larger
+  // than itself can be listed (twice its radius, plus the reach and the skin). A pair across a face is then
+  // always found from the image of its larger particle (which is within the pair's cutoff of the face), so
+  // small particles are not imaged as far as the largest particle would need (B3: a sphere of 10 mm made
+  // every small sphere within 10 mm of a face a ghost). listPairs takes each such pair once by the same rule.
+  const double beyondTwiceRadius = reach_ + settings_.skin;
   const Vec3 lo = settings_.domain.min, hi = settings_.domain.max, size = settings_.domain.size();
   // Axis by axis, imaging earlier images too, so that edges and corners get their images. The images are
   // listed first and then added at once, so that the store grows to exactly the size it needs.
@@ -224,7 +228,7 @@ void Simulation::makeGhosts() {
       const std::uint32_t origin = k < p.owned() ? static_cast<std::uint32_t>(k) : ghostOrigin_[k - p.owned()];
       const Vec3 already = k < p.owned() ? Vec3::Zero() : ghostShift_[k - p.owned()];
       const double x = p.position[origin][a];  // images of earlier axes differ only in those axes
-      const double zone = p.radius[origin] + beyondOwnRadius;
+      const double zone = 2 * p.radius[origin] + beyondTwiceRadius;
       Vec3 shift = already;
       if (x < lo[a] + zone) {
         shift[a] = size[a];
