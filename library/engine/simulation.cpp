@@ -6,6 +6,7 @@
 #include "contact/contact_kernel.hpp"
 #include "core/diagnostics.hpp"
 #include "engine/integration.hpp"
+#include "neighbour/spatial_order.hpp"
 
 namespace dpm {
 
@@ -138,6 +139,7 @@ bool Simulation::applyRunTimeChanges(double dt) {
 void Simulation::rebuildPairs(const std::vector<std::uint64_t>& idsOfTheList) {
   const auto kept = touchingPairs(idsOfTheList);
   wrapPeriodic();
+  sortByCell();
   makeGhosts();
   listPairs(kept);
 }
@@ -207,6 +209,18 @@ void Simulation::wrapPeriodic() {
   }
 }
 
+void Simulation::sortByCell() {
+  // Every few rebuilds: the particles drift apart in memory slowly (a rebuild comes after a tenth of a
+  // diameter of motion), and a sort moves every array once. The rule depends on the rebuild count only,
+  // which checkpoints keep, so that a restarted run sorts when the straight one does.
+  constexpr std::uint64_t kEveryRebuilds = 10;
+  if (rebuilds_ % kEveryRebuilds != 0 || particles_.owned() < 2) return;
+  auto& p = particles_;
+  double smallest = p.radius[0];
+  for (std::size_t i = 1; i < p.owned(); ++i) smallest = std::min(smallest, p.radius[i]);
+  p.permuteOwned(cellOrder(p.position.data(), p.owned(), settings_.domain, 2 * smallest + reach_ + settings_.skin));
+}
+
 void Simulation::makeGhosts() {
   auto& p = particles_;
   p.clearGhosts();
@@ -251,9 +265,11 @@ void Simulation::makeGhosts() {
 void Simulation::computeForces() {
   auto& p = particles_;
   if (!listValid_) {  // before the first step, or after the range grew
+    const auto kept = touchingPairs(particles_.id);
     wrapPeriodic();
+    sortByCell();
     makeGhosts();
-    listPairs(touchingPairs(particles_.id));
+    listPairs(kept);
   }
   resetForces(p, settings_.gravity);
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();

@@ -121,6 +121,7 @@ class Simulation {
   double mechanicalEnergy(std::size_t i) const;
   void updateRange(double largestRadius);
   void makeGhosts();
+  void sortByCell();  // the owned particles in cell order, every few list rebuilds
   void computeForces();
   void kick(double dt);
   // The force loop over the pair list, for a slot set (contact_kernel.hpp: AnySlots or FixedSlots).

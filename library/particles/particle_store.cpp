@@ -10,17 +10,7 @@
 namespace dpm {
 
 void ParticleStore::resize(std::size_t n) {
-  position.resize(n);
-  velocity.resize(n);
-  angularVelocity.resize(n);
-  force.resize(n);
-  torque.resize(n);
-  radius.resize(n);
-  invMass.resize(n);
-  invInertia.resize(n);
-  species.resize(n);
-  id.resize(n);
-  origin.resize(n);
+  forEachArray([n](auto& values) { values.resize(n); });
 }
 
 std::size_t ParticleStore::addOwned(const Vec3& x, const Vec3& v, double r, double density, int speciesIndex) {
@@ -46,37 +36,38 @@ std::size_t ParticleStore::addOwned(const Vec3& x, const Vec3& v, double r, doub
 void ParticleStore::clearGhosts() { resize(owned_); }
 
 void ParticleStore::reserve(std::size_t n) {
-  position.reserve(n);
-  velocity.reserve(n);
-  angularVelocity.reserve(n);
-  force.reserve(n);
-  torque.reserve(n);
-  radius.reserve(n);
-  invMass.reserve(n);
-  invInertia.reserve(n);
-  species.reserve(n);
-  id.reserve(n);
-  origin.reserve(n);
+  forEachArray([n](auto& values) { values.reserve(n); });
 }
 
 void ParticleStore::removeOwned(std::size_t i) {
   clearGhosts();
   const std::size_t last = owned_ - 1;
-  if (i != last) {
-    position[i] = position[last];
-    velocity[i] = velocity[last];
-    angularVelocity[i] = angularVelocity[last];
-    force[i] = force[last];
-    torque[i] = torque[last];
-    radius[i] = radius[last];
-    invMass[i] = invMass[last];
-    invInertia[i] = invInertia[last];
-    species[i] = species[last];
-    id[i] = id[last];
-    origin[i] = origin[last];
-  }
+  if (i != last) forEachArray([i, last](auto& values) { values[i] = values[last]; });
   owned_ = last;
   resize(owned_);
+}
+
+void ParticleStore::permuteOwned(const std::vector<std::uint32_t>& order) {
+  clearGhosts();
+  if (order.size() != owned_) throw std::logic_error("permuteOwned: the order must list every owned particle");
+  // In place, cycle by cycle (values[k] = old values[order[k]]): no copy of any array, one bit per particle.
+  std::vector<bool> done(owned_);
+  forEachArray([&](auto& values) {
+    done.assign(owned_, false);
+    for (std::size_t start = 0; start < owned_; ++start) {
+      if (done[start]) continue;
+      auto first = values[start];
+      std::size_t k = start;
+      for (;;) {
+        done[k] = true;
+        const std::size_t next = order[k];
+        if (next == start) break;
+        values[k] = values[next];
+        k = next;
+      }
+      values[k] = first;
+    }
+  });
 }
 
 std::size_t ParticleStore::addImage(std::size_t of, const Vec3& shift) {

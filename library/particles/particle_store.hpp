@@ -33,7 +33,9 @@ class ParticleStore {
   void reserve(std::size_t n);  // room for n particles, owned and ghosts, in every array
   // Removes owned particle i and drops the ghosts; the last owned particle takes its place.
   void removeOwned(std::size_t i);
-  std::size_t addImage(std::size_t of, const Vec3& shift);  // a ghost copy of particle `of`, moved by `shift`
+  std::size_t addImage(std::size_t of, const Vec3& shift);
+  // Reorders the owned particles: the k-th becomes the one that was at order[k]. Drops the ghosts.
+  void permuteOwned(const std::vector<std::uint32_t>& order);  // a ghost copy of particle `of`, moved by `shift`
 
   double mass(std::size_t i) const { return 1.0 / invMass[i]; }
   std::uint64_t nextId() const { return nextId_; }
@@ -45,6 +47,13 @@ class ParticleStore {
 
  private:
   void resize(std::size_t n);
+  // Every per-particle array, for operations that treat them alike (resize, reorder, ...).
+  template <class F>
+  void forEachArray(F&& f) {
+    f(position), f(velocity), f(angularVelocity), f(force), f(torque);
+    f(radius), f(invMass), f(invInertia);
+    f(species), f(id), f(origin);
+  }
   std::size_t owned_ = 0;
   std::uint64_t nextId_ = 0;
 };
