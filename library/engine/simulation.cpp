@@ -289,6 +289,7 @@ Simulation::Kernel Simulation::chooseKernel() const {
   const auto& p = particles_;
   std::vector<char> present(static_cast<std::size_t>(laws_.speciesCount()), 0);
   for (std::size_t i = 0; i < p.size(); ++i) present[static_cast<std::size_t>(p.species[i])] = 1;
+  if (p.size() == 0) std::fill(present.begin(), present.end(), 1);  // (all to come: judge every law)
   auto all = [&](auto matches) {
     for (int a = 0; a < laws_.speciesCount(); ++a)
       for (int b = 0; b < laws_.speciesCount(); ++b)
