@@ -47,6 +47,13 @@ def simulation(name, side, comment, extra=""):
 """
 
 
+def write_general_twin(out, name, text):
+    """The same case through the general contact kernel (issue 5 item 4: the cost of generality)."""
+    general = text.replace(f"name: {name}\n", f"name: {name}_general\n").replace(
+        "  seed: 1\n", "  seed: 1\n  contact_kernel: general   # every slot read per contact, no compiled kernel\n")
+    (out / f"{name}_general.yaml").write_text(general)
+
+
 def main():
     out = HERE / "cases"
     out.mkdir(exist_ok=True)
@@ -67,10 +74,7 @@ particles:
     random_velocity: 0.1 m/s
 """
         (out / f"b1_n{n}.yaml").write_text(text)
-        # The same case through the general contact kernel (issue 5 item 4: the cost of generality).
-        general = text.replace(f"name: b1_n{n}\n", f"name: b1_n{n}_general\n").replace(
-            "  seed: 1\n", "  seed: 1\n  contact_kernel: general   # every slot read per contact, no compiled kernel\n")
-        (out / f"b1_n{n}_general.yaml").write_text(general)
+        write_general_twin(out, f"b1_n{n}", text)
     for n in (13, 25):
         side = n * 1.02e-3 * math.sqrt(2)
         text = HEADER.format(
@@ -89,6 +93,8 @@ particles:
     random_velocity: 0.1 m/s
 """
         (out / f"b2_n{n}.yaml").write_text(text)
+        if n == 13:
+            write_general_twin(out, f"b2_n{n}", text)
     small_volume = math.pi / 6 * 1e-9
     for r in (1, 2, 5, 10, 20):
         large = max(1, round(8000 / r**3))

@@ -25,7 +25,7 @@ struct ContactGeometry {
   Vec3 relativeVelocity;         // of i's contact point relative to j's
   Vec3 relativeAngularVelocity;  // omega_i - omega_j
   double leverI, leverJ;         // centre to contact point
-  double reducedMass, reducedRadius;
+  double reducedMass = 0, reducedRadius = 0;  // filled in where the law needs them (needsReduced...)
 };
 
 struct ContactResult {
@@ -66,6 +66,18 @@ double interactionDistance(const PairLaw& law) {
   return Slots::adhesion(law) == AdhesionModel::LinearReversible ? law.interactionDistance() : 0.0;
 }
 
+// Whether the kernel reads the contact's reduced mass or reduced radius: each costs the pair loop a
+// division per contact, which the linear law with given coefficients does not need.
+template <class Slots>
+bool needsReducedMass(const PairLaw& law) {
+  return Slots::normal(law) == NormalModel::Hertz || law.perReducedMass;
+}
+template <class Slots>
+bool needsReducedRadius(const PairLaw& law) {
+  return Slots::normal(law) == NormalModel::Hertz || Slots::tangential(law) == TangentialModel::Mindlin ||
+         Slots::rolling(law) != RollingModel::None || Slots::torsion(law) != TorsionModel::None;
+}
+
 namespace detail {
 // Keeps a spring in the current tangent plane (the contact rotates), preserving its length.
 inline void rotateIntoTangentPlane(Vec3& spring, const Vec3& n) {
@@ -91,7 +103,8 @@ inline Vec3 springSlider(Vec3& spring, const Vec3& velocity, double k, double g,
 }  // namespace detail
 
 template <class Slots = AnySlots>
-inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c, ContactState& state, double dt) {
+// Always inlined: out of line, the general pair loop passed the geometry and result through memory (+10% on B1).
+[[gnu::always_inline]] inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c, ContactState& state, double dt) {
   const Vec3& n = c.normal;
   const double overlapRate = c.relativeVelocity.dot(n);
   double fn = 0;        // elastic + dissipative normal force (positive = repulsive)

@@ -339,13 +339,17 @@ void Simulation::pairForces() {
   using CVec = Eigen::Map<const Vec3>;
   using MVec = Eigen::Map<Vec3>;
   const std::size_t pairCount = pairs_.size();
+  // Without adhesion anywhere in the scene a pair's law is not needed to know that it does not touch (most
+  // listed pairs in a gas): the law is read only for the pairs in contact.
+  const bool anyReach = reach_ > 0;
   for (std::size_t k = 0; k < pairCount; ++k) {
     const std::size_t i = first[k], j = second[k];
-    const PairLaw& law = laws_(species[i], species[j]);
     const Vec3 d = CVec(x + 3 * j) - CVec(x + 3 * i);
     const double sum = radius[i] + radius[j];
-    const double reach = sum + interactionDistance<Slots>(law);
     const double distanceSquared = d.squaredNorm();
+    const PairLaw* law = nullptr;
+    double reach = sum;
+    if (anyReach) law = &laws_(species[i], species[j]), reach += interactionDistance<Slots>(*law);
     if (distanceSquared >= reach * reach) {
       if (touching[k]) {  // the contact ended
         sliding[k].setZero();
@@ -355,6 +359,7 @@ void Simulation::pairForces() {
       continue;
     }
     touching[k] = 1;
+    if (!law) law = &laws_(species[i], species[j]);
     const double distance = std::sqrt(distanceSquared);
     if (distance == 0) {
       std::ostringstream m;
@@ -373,15 +378,15 @@ void Simulation::pairForces() {
     const CVec wi(w + 3 * i), wj(w + 3 * j);
     c.relativeAngularVelocity = wi - wj;
     c.relativeVelocity = CVec(v + 3 * i) - CVec(v + 3 * j) + (c.leverI * wi + c.leverJ * wj).cross(c.normal);
-    c.reducedMass = 1.0 / (invMass[i] + invMass[j]);  // (computed only where a slot reads it)
-    c.reducedRadius = radius[i] * radius[j] / sum;
+    if (needsReducedMass<Slots>(*law)) c.reducedMass = 1.0 / (invMass[i] + invMass[j]);
+    if (needsReducedRadius<Slots>(*law)) c.reducedRadius = radius[i] * radius[j] / sum;
     // The state is stored as seen from the smaller id; seen from the other body only the sliding spring
     // changes sign (the rolling and twist measures are symmetric in i and j).
     const double sign = id[i] > id[j] ? -1.0 : 1.0;
     ContactState stored;
     stored.sliding = sign * sliding[k];
     if (spin) stored.rolling = rolling[k], stored.twist = twist[k];
-    const ContactResult r = computeContact<Slots>(law, c, stored, dt);
+    const ContactResult r = computeContact<Slots>(*law, c, stored, dt);
     sliding[k] = sign * stored.sliding;
     if (spin) rolling[k] = stored.rolling, twist[k] = stored.twist;
     MVec(f + 3 * i) += r.force;
