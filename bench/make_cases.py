@@ -47,11 +47,15 @@ def simulation(name, side, comment, extra=""):
 """
 
 
+def write_twin(out, name, text, suffix, setting):
+    """The same case with one engine setting changed; run_bench.py runs the two interleaved."""
+    twin = text.replace(f"name: {name}\n", f"name: {name}_{suffix}\n").replace("  seed: 1\n", f"  seed: 1\n  {setting}\n")
+    (out / f"{name}_{suffix}.yaml").write_text(twin)
+
+
 def write_general_twin(out, name, text):
     """The same case through the general contact kernel (issue 5 item 4: the cost of generality)."""
-    general = text.replace(f"name: {name}\n", f"name: {name}_general\n").replace(
-        "  seed: 1\n", "  seed: 1\n  contact_kernel: general   # every slot read per contact, no compiled kernel\n")
-    (out / f"{name}_general.yaml").write_text(general)
+    write_twin(out, name, text, "general", "contact_kernel: general   # every slot read per contact, no compiled kernel")
 
 
 def main():
@@ -122,6 +126,29 @@ particles:
     max_attempts: 1000000   # random sequential addition slows down towards 0.30 at r = 1
 """
         (out / f"b3_r{r}.yaml").write_text(text)
+
+    # S1, not in BENCH.md: what sorting by cell buys once the storage order no longer follows space (a
+    # mixed scene after a long run; here randomly inserted from the start). 512,000 spheres of the B1
+    # material at solid fraction 0.2, 1,000 steps, against the same without sorting.
+    side = (512000 * small_volume / 0.2) ** (1 / 3)
+    text = HEADER.format(
+        name="S1 (sorting study, not in BENCH.md): 512,000 spheres in random storage order",
+        what=f"512,000 spheres of d = 1 mm at random positions (random storage order), solid fraction 0.20 in a fully periodic\n"
+        f"# cube of side {side * 1e3:.4f} mm; velocities as in B1; no gravity; 1,000 steps. Twin: the same without sorting by cell.")
+    text += simulation("s1_random_order", side, "solid fraction 0.20").replace(
+        "end_time: 0.01 s        # 10,000 steps", "end_time: 0.001 s       # 1,000 steps") + MATERIAL.replace(
+        "every_steps: 10000", "every_steps: 1000")
+    text += f"""
+particles:
+  - type: random_box
+    species: grain
+    count: 512000
+    radius: 0.5 mm
+    region: {box(side)}
+    random_velocity: 0.1 m/s
+"""
+    (out / "s1_random_order.yaml").write_text(text)
+    write_twin(out, "s1_random_order", text, "unsorted", "sort_every_rebuilds: 0   # storage order as inserted")
 
 
 if __name__ == "__main__":

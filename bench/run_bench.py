@@ -23,6 +23,9 @@ HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
 # LIGGGHTS 3.8, 1 rank, BENCH.md (this machine's kind, December 2026); targets of issue 5 are 1.5x these.
 LIGGGHTS = {"b1_n20": 3.1e7, "b1_n40": 2.5e7, "b2_n13": 1.6e7, "b2_n25": 1.2e7}
+# Twins: the same case with one setting changed, and what their line says.
+TWINS = {"_general": "the general contact kernel costs (issue 5: at most +5%)",
+         "_unsorted": "without sorting by cell the stepping costs"}
 KE_RATIO = {"b1_n20": 0.171, "b1_n40": 0.171, "b2_n13": 0.0091, "b2_n25": 0.0092}
 
 
@@ -67,16 +70,17 @@ def main():
         cases = [c for c in cases if c.stem in args.only]
     builds = [args.dpmapp.resolve()] + ([args.compare.resolve()] if args.compare else [])
     revision, now = git_revision(), datetime.datetime.now().isoformat(timespec="seconds")
-    header = (f"{'case':14} {'build':6} {'N':>6} {'steps':>6} {'wall s':>7} {'p-steps/s':>9} {'vs LIGGGHTS':>11} "
+    header = (f"{'case':24} {'build':6} {'N':>6} {'steps':>6} {'wall s':>7} {'p-steps/s':>9} {'vs LIGGGHTS':>11} "
               f"{'peak MB':>7} {'B/part':>6} {'KE0 J':>10} {'KE1/KE0':>8} {'ref':>6}")
     print(header)
-    # A case's twin through the general contact kernel (b1_n20_general) runs interleaved with it, so that
-    # the cost of generality is measured under the same machine noise.
-    twins = {c.stem: c for c in cases if c.stem.endswith("_general")}
+    # A case's twins with one engine setting changed (b1_n20_general: the general contact kernel;
+    # s1_random_order_unsorted: no sorting by cell) run interleaved with it, under the same machine noise.
+    twins = {c.stem: c for c in cases if c.stem.endswith(tuple(TWINS))}
     with tempfile.TemporaryDirectory(prefix="dpm_bench_") as tmp, args.log.open("a") as log:
-        for case in (c for c in cases if not c.stem.endswith("_general")):
+        for case in (c for c in cases if not c.stem.endswith(tuple(TWINS))):
             variants = [(name, dpmapp, case) for name, dpmapp in zip("AB", builds)]
-            twin = twins.pop(case.stem + "_general", None)
+            twin_suffix = next((t for t in TWINS if case.stem + t in twins), None)
+            twin = twins.pop(case.stem + twin_suffix) if twin_suffix else None
             if twin:
                 variants.append(("A", builds[0], twin))
             best = {}
@@ -92,7 +96,7 @@ def main():
                 vs = f"{rate / LIGGGHTS[base]:.2f}x" if base in LIGGGHTS else "-"
                 ratio = r["ke_last"] / r["ke_first"]
                 ref = f"{KE_RATIO[base]:.4g}" if base in KE_RATIO else "-"
-                print(f"{c.stem:14} {name:6} {r['particles']:6d} {r['steps']:6d} {r['wall']:7.2f} {rate:9.3g} {vs:>11} "
+                print(f"{c.stem:24} {name:6} {r['particles']:6d} {r['steps']:6d} {r['wall']:7.2f} {rate:9.3g} {vs:>11} "
                       f"{r['peak_mb']:7.1f} {r['bytes_per_particle']:6.0f} {r['ke_first']:10.4g} {ratio:8.4f} {ref:>6}",
                       flush=True)
                 log.write(json.dumps({"date": now, "git": revision, "build": str(dpmapp), "case": c.stem,
@@ -100,10 +104,10 @@ def main():
             if twin:
                 extra = best[len(variants) - 1]["wall"] / best[0]["wall"] - 1
                 same = best[len(variants) - 1]["ke_last"] == best[0]["ke_last"]
-                print(f"{'':14} general kernel costs {100 * extra:+.1f}% against the compiled one "
-                      f"(issue 5: at most +5%); final KE {'identical' if same else 'DIFFERS'}", flush=True)
-        for twin in twins.values():  # asked for without its compiled case
-            print(f"{twin.stem}: run it together with {twin.stem.removesuffix('_general')}", file=sys.stderr)
+                print(f"{'':24} {TWINS[twin_suffix]} {100 * extra:+.1f}% against {case.stem}; final KE "
+                      f"{'identical' if same else 'differs (round-off: another summation order)'}", flush=True)
+        for twin in twins.values():  # asked for without its own case
+            print(f"{twin.stem}: run it together with the case it is a twin of", file=sys.stderr)
 
 
 if __name__ == "__main__":

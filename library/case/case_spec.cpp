@@ -33,6 +33,11 @@ Spec simulationSpec() {
            "reads every slot for each contact. The results are the same bit for bit; 'general' is there to "
            "measure the cost of generality")
       .byDefault("auto");
+  s.integer("sort_every_rebuilds",
+            "sort the particles by cell every this many neighbour-list rebuilds, so that neighbours stay near in "
+            "memory as the scene mixes; 0 keeps the order of insertion")
+      .byDefault("10")
+      .in(Range::atLeast(0));
   s.integer("seed", "seed of the random number generator (same seed, same run)").byDefault("1").in(Range::atLeast(0));
   return s;
 }

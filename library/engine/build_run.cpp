@@ -191,6 +191,7 @@ RunPlan buildRun(const LoadedCase& loaded) {
   // it holds only about a third more pairs than touch.
   settings.skin = 0.2 * smallestRadius;
   settings.generalContactKernel = sim.string("contact_kernel") == "general";
+  settings.sortEveryRebuilds = static_cast<std::uint64_t>(sim.integer("sort_every_rebuilds"));
   plan.notes.push_back(std::string("neighbour search: ") + (settings.hierarchicalGrid ? "hierarchical grid" : "linked cells") +
                        (search == "auto" ? " (auto, size ratio " + formatNumber(largest / smallestRadius) + ")" : ""));
 

@@ -210,11 +210,11 @@ void Simulation::wrapPeriodic() {
 }
 
 void Simulation::sortByCell() {
-  // Every few rebuilds: the particles drift apart in memory slowly (a rebuild comes after a tenth of a
-  // diameter of motion), and a sort moves every array once. The rule depends on the rebuild count only,
-  // which checkpoints keep, so that a restarted run sorts when the straight one does.
-  constexpr std::uint64_t kEveryRebuilds = 10;
-  if (rebuilds_ % kEveryRebuilds != 0 || particles_.owned() < 2) return;
+  // Every few rebuilds (10 by default): the particles drift apart in memory slowly (a rebuild comes after a
+  // tenth of a diameter of motion), and a sort moves every array once. The rule depends on the rebuild count
+  // only, which checkpoints keep, so that a restarted run sorts when the straight one does.
+  const std::uint64_t every = settings_.sortEveryRebuilds;
+  if (every == 0 || rebuilds_ % every != 0 || particles_.owned() < 2) return;
   auto& p = particles_;
   double smallest = p.radius[0];
   for (std::size_t i = 1; i < p.owned(); ++i) smallest = std::min(smallest, p.radius[i]);

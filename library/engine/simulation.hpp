@@ -41,6 +41,8 @@ struct SimulationSettings {
   // Use the contact kernel that reads every slot at run time even where one compiled for the scene's slot
   // set exists (the results are the same bit for bit; this is there to measure what generality costs).
   bool generalContactKernel = false;
+  // Sort the owned particles by cell every this many list rebuilds (0: never).
+  std::uint64_t sortEveryRebuilds = 10;
 };
 
 class BinaryReader;
