@@ -15,7 +15,7 @@ import tempfile
 
 # First match wins; a function not listed counts as "rest".
 PARTS = [
-    ("contact forces (pair loop and kernel)", r"pairForces|computeContact"),
+    ("contact forces (pair loop and kernel)", r"pairForces|computeContact|springSlider|rotateIntoTangentPlane"),
     ("force reset (gravity, zero torques)", r"resetForces|memset"),
     ("time integration (half kick + drift + finite watch + skin test; second half kick)", r"halfKickAndDrift|dpm::kick\b"),
     ("periodic ghosts (moving the images with their particles; making them)", r"updateGhosts|makeGhosts|addImage"),
@@ -35,7 +35,7 @@ def profile(dpmapp, case):
                                 check=True, capture_output=True, text=True).stdout
     shares = {name: 0.0 for name, _ in PARTS}
     shares["rest"] = 0.0
-    top = []
+    top, rest = [], []
     for line in report.splitlines():
         m = re.match(r"\s*([\d.]+)%\s+\[[.k]\]\s+(.*?)\s*$", line)
         if not m:
@@ -44,7 +44,9 @@ def profile(dpmapp, case):
         top.append((share, symbol))
         part = next((name for name, pattern in PARTS if re.search(pattern, symbol)), "rest")
         shares[part] += share
-    return shares, top[:8]
+        if part == "rest":
+            rest.append((share, symbol))
+    return shares, top[:8], rest[:4]
 
 
 def main():
@@ -53,12 +55,15 @@ def main():
     ap.add_argument("cases", type=pathlib.Path, nargs="+")
     args = ap.parse_args()
     for case in args.cases:
-        shares, top = profile(args.dpmapp.resolve(), case)
+        shares, top, rest = profile(args.dpmapp.resolve(), case)
         print(f"## {case.stem}")
         for name, share in shares.items():
             print(f"{share:6.1f}%  {name}")
         print("top functions:")
         for share, symbol in top:
+            print(f"{share:6.1f}%    {symbol[:110]}")
+        print("largest in rest:")
+        for share, symbol in rest:
             print(f"{share:6.1f}%    {symbol[:110]}")
         print(flush=True)
     return 0
