@@ -6,24 +6,18 @@
 
 namespace dpm {
 
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat arrays of doubles");
-
-namespace {
-double* flat(std::vector<Vec3>& v) { return v.data()->data(); }
-}  // namespace
-
 DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference) {
   const std::size_t n = p.owned();
   const double half = 0.5 * dt;
-  double* __restrict x = flat(p.position);
-  double* __restrict v = flat(p.velocity);
-  double* __restrict w = flat(p.angularVelocity);
-  const double* __restrict f = flat(p.force);
-  const double* __restrict t = flat(p.torque);
+  double* __restrict x = flatData(p.position);
+  double* __restrict v = flatData(p.velocity);
+  double* __restrict w = flatData(p.angularVelocity);
+  const double* __restrict f = flatData(p.force);
+  const double* __restrict t = flatData(p.torque);
   const double* __restrict invMass = p.invMass.data();
   const double* __restrict invInertia = p.invInertia.data();
   // Without reference positions, compare with the new positions themselves (moves of 0): one loop body.
-  const double* __restrict x0 = reference ? reference->data() : x;
+  const double* __restrict x0 = reference ? reinterpret_cast<const double*>(reference) : x;
   double sum = 0, largest = 0;
   for (std::size_t i = 0; i < 3 * n; i += 3) {
     const double a = half * invMass[i / 3], b = half * invInertia[i / 3];
@@ -42,10 +36,10 @@ DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference)
 
 void kick(ParticleStore& p, double h) {
   const std::size_t n = p.owned();
-  double* __restrict v = flat(p.velocity);
-  double* __restrict w = flat(p.angularVelocity);
-  const double* __restrict f = flat(p.force);
-  const double* __restrict t = flat(p.torque);
+  double* __restrict v = flatData(p.velocity);
+  double* __restrict w = flatData(p.angularVelocity);
+  const double* __restrict f = flatData(p.force);
+  const double* __restrict t = flatData(p.torque);
   const double* __restrict invMass = p.invMass.data();
   const double* __restrict invInertia = p.invInertia.data();
   for (std::size_t i = 0; i < 3 * n; i += 3) {
@@ -57,8 +51,8 @@ void kick(ParticleStore& p, double h) {
 
 void resetForces(ParticleStore& p, const Vec3& gravity) {
   const std::size_t n = p.owned();
-  double* __restrict f = flat(p.force);
-  double* __restrict t = flat(p.torque);
+  double* __restrict f = flatData(p.force);
+  double* __restrict t = flatData(p.torque);
   const double* __restrict invMass = p.invMass.data();
   std::fill(t, t + 3 * n, 0.0);
   if (gravity.isZero(0)) {

@@ -126,7 +126,9 @@ class Simulation {
   void sortByCell();  // the owned particles in cell order, every few list rebuilds
   void computeForces();
   void kick(double dt);
-  // The force loop over the pair list, for a slot set (contact_kernel.hpp: AnySlots or FixedSlots).
+  // The force loop over the pair list (pair_forces.cpp), with the kernel chosen for the scene, and the
+  // same for one slot set (contact_kernel.hpp: AnySlots or FixedSlots).
+  void computePairForces();
   template <class Slots>
   void pairForces();
   // Which compiled kernel the particle pairs use: the one for the slot set of every law between the
