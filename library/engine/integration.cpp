@@ -6,7 +6,11 @@
 
 namespace dpm {
 
-DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference) {
+namespace {
+// One loop body with and without the watch for moves (a second restrict pointer into the positions, standing
+// in for absent reference positions, would break the promise that restrict makes).
+template <bool kWatchMoves>
+DriftResult driftLoop(ParticleStore& p, double dt, const double* __restrict x0) {
   const std::size_t n = p.owned();
   const double half = 0.5 * dt;
   double* __restrict x = flatData(p.position);
@@ -16,8 +20,6 @@ DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference)
   const double* __restrict t = flatData(p.torque);
   const double* __restrict invMass = p.invMass.data();
   const double* __restrict invInertia = p.invInertia.data();
-  // Without reference positions, compare with the new positions themselves (moves of 0): one loop body.
-  const double* __restrict x0 = reference ? reinterpret_cast<const double*>(reference) : x;
   double sum = 0, largest = 0;
   for (std::size_t i = 0; i < 3 * n; i += 3) {
     const double a = half * invMass[i / 3], b = half * invInertia[i / 3];
@@ -28,10 +30,18 @@ DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference)
     w[i] = w0, w[i + 1] = w1, w[i + 2] = w2;
     x[i] = y0, x[i + 1] = y1, x[i + 2] = y2;
     sum += (y0 + y1 + y2) + (v0 + v1 + v2) + (w0 + w1 + w2);
-    const double d0 = y0 - x0[i], d1 = y1 - x0[i + 1], d2 = y2 - x0[i + 2];
-    largest = std::max(largest, d0 * d0 + d1 * d1 + d2 * d2);
+    if constexpr (kWatchMoves) {
+      const double d0 = y0 - x0[i], d1 = y1 - x0[i + 1], d2 = y2 - x0[i + 2];
+      largest = std::max(largest, d0 * d0 + d1 * d1 + d2 * d2);
+    }
   }
-  return {sum, reference ? largest : 0.0};
+  return {sum, largest};
+}
+}  // namespace
+
+DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference) {
+  if (reference) return driftLoop<true>(p, dt, reinterpret_cast<const double*>(reference));
+  return driftLoop<false>(p, dt, nullptr);
 }
 
 void kick(ParticleStore& p, double h) {
