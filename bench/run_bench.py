@@ -92,7 +92,7 @@ def main():
             for v, (name, dpmapp, c) in enumerate(variants):
                 r = best[v]
                 rate = r["particles"] * r["steps"] / r["wall"]
-                base = c.stem.removesuffix("_general")  # the same physics through the general kernel
+                base = next((c.stem.removesuffix(t) for t in TWINS if c.stem.endswith(t)), c.stem)  # same physics
                 vs = f"{rate / LIGGGHTS[base]:.2f}x" if base in LIGGGHTS else "-"
                 ratio = r["ke_last"] / r["ke_first"]
                 ref = f"{KE_RATIO[base]:.4g}" if base in KE_RATIO else "-"

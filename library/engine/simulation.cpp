@@ -77,7 +77,7 @@ void Simulation::step() {
   else
     updateGhosts();
   computeForces();
-  kick(0.5 * dt);
+  kick(particles_, 0.5 * dt);  // the second half kick (integration.hpp)
 }
 
 // The first half kick and the drift in one pass over the particles (the integration is memory-bound), which
@@ -184,8 +184,6 @@ std::size_t Simulation::contactCount() const {
   for (auto t : pairs_.touching) n += t;
   return n;
 }
-
-void Simulation::kick(double dt) { dpm::kick(particles_, dt); }
 
 void Simulation::wrapPeriodic() {
   const Vec3 lo = settings_.domain.min, size = settings_.domain.size();

@@ -125,7 +125,6 @@ class Simulation {
   void makeGhosts();
   void sortByCell();  // the owned particles in cell order, every few list rebuilds
   void computeForces();
-  void kick(double dt);
   // The force loop over the pair list (pair_forces.cpp), with the kernel chosen for the scene, and the
   // same for one slot set (contact_kernel.hpp: AnySlots or FixedSlots).
   void computePairForces();
