@@ -26,12 +26,12 @@ int reportCaseError(const CaseError& e) {
   return kInvalidCase;
 }
 
-int checkCommand(const std::vector<std::string>& cases) {
+int checkCommand(const std::vector<std::string>& cases, const BuildLimits& limits) {
   int worst = kOk;
   for (const auto& path : cases) {
     try {
       const LoadedCase loaded = loadCase(path);
-      const RunPlan plan = buildRun(loaded);
+      const RunPlan plan = buildRun(loaded, limits);
       fmt::print("{}: ok\n", path);
       for (const auto& note : plan.notes) fmt::print("  {}\n", note);
     } catch (const CaseError& e) {

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/resource_guard.hpp"
+
 namespace dpm {
 class CaseError;
 }
@@ -22,6 +24,7 @@ struct RunArguments {
   long maxSteps = -1;
   bool forceProgress = false;
   std::string restartFrom;   // a checkpoint file: continue from it (the case may change only safe keys)
+  BuildLimits limits;        // --max-memory
 };
 
 // Prints every diagnostic as file:line:col: error: ...; returns kInvalidCase.
@@ -29,10 +32,10 @@ int reportCaseError(const CaseError& e);
 
 int runCommand(const RunArguments& args);
 // Continues the run in `folder` from its newest readable checkpoint, with the case stored in it.
-int resumeCommand(const std::string& folder, long maxSteps, bool forceProgress);
+int resumeCommand(const std::string& folder, long maxSteps, bool forceProgress, const BuildLimits& limits);
 // Prints what a checkpoint holds (JSON), including a digest of the simulation state.
 int inspectCommand(const std::string& checkpoint);
-int checkCommand(const std::vector<std::string>& cases);
+int checkCommand(const std::vector<std::string>& cases, const BuildLimits& limits);
 int schemaCommand();
 int listCommand();
 int docCommand(const std::string& kind, const std::string& type, bool markdown);

@@ -31,6 +31,10 @@ int dispatch(int argc, char** argv) {
   runCmd->add_flag("--overwrite", run.overwrite, "replace an existing output folder");
   runCmd->add_option("--steps", run.maxSteps, "stop after this many steps");
   runCmd->add_flag("--progress", run.forceProgress, "show progress even when stderr is not a terminal");
+  std::string maxMemory;
+  const std::string maxMemoryHelp =
+      "refuse a case whose particles would need more memory than this (e.g. 2GB, 512MiB; default: the machine's)";
+  runCmd->add_option("--max-memory", maxMemory, maxMemoryHelp);
   runCmd->add_option("--restart", run.restartFrom,
                      "continue from this checkpoint, in its run folder; the case may change only end_time, outputs, "
                      "stages and checkpoint")
@@ -43,6 +47,7 @@ int dispatch(int argc, char** argv) {
   resumeCmd->add_option("folder", resumeFolder, "the run folder")->required()->check(CLI::ExistingDirectory);
   resumeCmd->add_option("--steps", resumeSteps, "stop when the step count reaches this");
   resumeCmd->add_flag("--progress", resumeProgress, "show progress even when stderr is not a terminal");
+  resumeCmd->add_option("--max-memory", maxMemory, maxMemoryHelp);
 
   std::string inspectFile;
   auto* inspectCmd = cli.add_subcommand("inspect", "print what a checkpoint holds, as JSON");
@@ -51,6 +56,7 @@ int dispatch(int argc, char** argv) {
   std::vector<std::string> checkCases;
   auto* checkCmd = cli.add_subcommand("check", "validate case files without running them");
   checkCmd->add_option("cases", checkCases, "case files")->required();
+  checkCmd->add_option("--max-memory", maxMemory, maxMemoryHelp);
 
   auto* schemaCmd = cli.add_subcommand("schema", "print the JSON Schema of case files");
   auto* listCmd = cli.add_subcommand("list", "list the kinds of components and their types");
@@ -73,10 +79,20 @@ int dispatch(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? kOk : kUsage;
   }
+  dpm::BuildLimits limits;
+  if (!maxMemory.empty()) {
+    const auto bytes = dpm::parseByteSize(maxMemory);
+    if (!bytes) {
+      fmt::print(stderr, "error: --max-memory '{}' is not a size; write e.g. 2GB, 512MiB or 3e9\n", maxMemory);
+      return kUsage;
+    }
+    limits.maxMemoryBytes = *bytes;
+  }
+  run.limits = limits;
   if (*runCmd) return runCommand(run);
-  if (*resumeCmd) return resumeCommand(resumeFolder, resumeSteps, resumeProgress);
+  if (*resumeCmd) return resumeCommand(resumeFolder, resumeSteps, resumeProgress, limits);
   if (*inspectCmd) return inspectCommand(inspectFile);
-  if (*checkCmd) return checkCommand(checkCases);
+  if (*checkCmd) return checkCommand(checkCases, limits);
   if (*schemaCmd) return schemaCommand();
   if (*listCmd) return listCommand();
   if (*docCmd) return docCommand(kind, type, markdown);

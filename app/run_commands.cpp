@@ -103,7 +103,7 @@ int restart(const RunArguments& args) {
   }
   const LoadedCase loaded = loadCase(args.casePath);
   checkRestartCompatible(loaded, checkpoint);
-  RunPlan plan = buildRun(loaded);
+  RunPlan plan = buildRun(loaded, args.limits);
   RunOptions options;
   options.progress = args.forceProgress || ::isatty(STDERR_FILENO);
   options.maxSteps = args.maxSteps;
@@ -121,7 +121,7 @@ int runCommand(const RunArguments& args) {
     if (!args.restartFrom.empty()) return restart(args);
     const double baseline = residentMemoryBytes();
     const LoadedCase loaded = loadCase(args.casePath);
-    RunPlan plan = buildRun(loaded);
+    RunPlan plan = buildRun(loaded, args.limits);
     const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
     if (fs::exists(folder) && !fs::is_empty(folder)) {
       if (!args.overwrite) {
@@ -143,7 +143,7 @@ int runCommand(const RunArguments& args) {
   });
 }
 
-int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgress) {
+int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgress, const BuildLimits& limits) {
   return guarded([&] {
     const fs::path folder = fs::absolute(folderName).lexically_normal();
     const auto candidates = listCheckpoints(folder);
@@ -169,7 +169,7 @@ int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgre
     }
     const LoadedCase loaded = loadCaseText(checkpoint->caseText, checkpoint->casePath,
                                            checkpoint->caseFormat == "xml" ? CaseFormat::Xml : CaseFormat::Yaml);
-    RunPlan plan = buildRun(loaded);
+    RunPlan plan = buildRun(loaded, limits);
     RunOptions options;
     options.progress = forceProgress || ::isatty(STDERR_FILENO);
     options.maxSteps = maxSteps;

@@ -113,10 +113,12 @@ ContactTable ContactTable::build(const ParamsList& laws, const SpeciesTable& spe
                         species[b].name + "-" + species[b].name + " laws");
       } else {
         const SourceLocation at = laws.empty() ? species[a].where : laws.front().where;
+        // Mixing needs two different species; for a like pair the hint would name the pair twice.
+        const std::string mixHint = a == b ? "" : ", or give laws for (" + species[a].name + ", " + species[a].name +
+                                                      ") and (" + species[b].name + ", " + species[b].name + ") to mix";
         errors.error(at, "no contact law for species (" + species[a].name + ", " + species[b].name +
-                             "), which can touch; list it in 'contact_laws', give a law without 'species' as "
-                             "the default, or give laws for (" + species[a].name + ", " + species[a].name +
-                             ") and (" + species[b].name + ", " + species[b].name + ") to mix");
+                             "), which can touch; list it in 'contact_laws'" + (a == b ? " or" : ",") +
+                             " give a law without 'species' as the default" + mixHint);
         continue;
       }
       table.laws_[static_cast<std::size_t>(a * table.n_ + b)] = law;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
@@ -11,8 +12,10 @@
 #include "core/diagnostics.hpp"
 #include "core/text.hpp"
 #include "engine/build_context.hpp"
+#include "engine/scene_rules.hpp"
 #include "engine/time_step.hpp"
 #include "insertion/inserter.hpp"
+#include "io/run_paths.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
@@ -32,18 +35,26 @@ std::vector<std::unique_ptr<Product>> buildAll(const ParamsList& list, BuildCont
   return built;
 }
 
+// Steps of a run in which nothing can touch (a lone particle): any step is exact there.
+constexpr double kFreeFlightSteps = 1000;
+
 void throwIfAny(const Diagnostics& errors) {
   if (!errors.empty()) throw CaseError(errors);
 }
 
 }  // namespace
 
-RunPlan buildRun(const LoadedCase& loaded) {
+RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   const Params& root = loaded.params;
   const Params& sim = root.section("simulation");
   Diagnostics errors;
   RunPlan plan;
   plan.name = sim.has("name") ? sim.string("name") : std::filesystem::path(loaded.path).stem().string();
+  // The run folder is <name>_output in the working folder: the name must not lead out of it.
+  if (sim.has("name") && !isPlainFileName(plan.name))
+    errors.error(sim.whereOf("name"), "'name' must be a plain name (no '/', no '..', not starting with '.'), "
+                                      "got '" + plan.name + "': the run folder '<name>_output' is made in the "
+                                      "working folder (choose another place with -o)");
 
   SimulationSettings settings;
   settings.endTime = sim.real("end_time");
@@ -90,6 +101,22 @@ RunPlan buildRun(const LoadedCase& loaded) {
     plan.checkpoints.atEnd = c.boolean("at_end");
   }
   plan.stages = buildAll<Stage>(root.list("stages"), context, errors);
+  if (plan.outputs.size() == root.list("outputs").size() && plan.stages.size() == root.list("stages").size()) {
+    std::vector<FilesOfComponent> files;
+    for (std::size_t k = 0; k < plan.outputs.size(); ++k)
+      files.push_back({root.list("outputs")[k].where,
+                       "output " + std::to_string(k + 1) + " ('" + root.list("outputs")[k].type + "')",
+                       plan.outputs[k]->fileNames(), root.list("outputs")[k].has("file")});
+    for (std::size_t k = 0; k < plan.stages.size(); ++k)
+      files.push_back({root.list("stages")[k].where,
+                       "stage " + std::to_string(k + 1) + " ('" + root.list("stages")[k].type + "')",
+                       plan.stages[k]->fileNames(), root.list("stages")[k].has("file")});
+    checkDistinctFiles(files, errors);
+  }
+  checkWallsAgainstPeriodicAxes(walls, root.list("walls"), settings.domain, settings.topology, errors);
+  throwIfAny(errors);
+  // Before anything is allocated: does what the insertions ask for fit in memory?
+  checkResources(inserters, !runBoundaries.empty(), limits, errors);
   throwIfAny(errors);
 
   ParticleStore particles;
@@ -117,14 +144,15 @@ RunPlan buildRun(const LoadedCase& loaded) {
     errors.error(root.whereOf("particles"), "the case creates no particles; add an insertion under 'particles'");
   throwIfAny(errors);
 
-  // Which species pairs can touch: particle-particle and particle-wall.
-  std::set<int> particleSpecies;
-  for (std::size_t i = 0; i < particles.owned(); ++i) particleSpecies.insert(particles.species[i]);
-  for (const auto& [sp, r] : future) particleSpecies.insert(sp);
+  // Which species pairs can touch: particle-particle and particle-wall. A like pair needs two particles of
+  // the species (a lone particle touches only walls and others), or one inserted during the run.
+  std::map<int, std::size_t> particlesOf;  // species -> how many particles it has or may get (2 = "several")
+  for (std::size_t i = 0; i < particles.owned(); ++i) ++particlesOf[particles.species[i]];
+  for (const auto& [sp, r] : future) particlesOf[sp] += 2;
   std::set<std::pair<int, int>> touching;
-  for (int a : particleSpecies) {
-    for (int b : particleSpecies)
-      if (a <= b) touching.emplace(a, b);
+  for (const auto& [a, countA] : particlesOf) {
+    for (const auto& [b, countB] : particlesOf)
+      if (a < b || (a == b && countA >= 2)) touching.emplace(a, b);
     for (const auto& w : walls) touching.emplace(std::min(a, w->species()), std::max(a, w->species()));
   }
   const std::vector<std::pair<int, int>> needed(touching.begin(), touching.end());
@@ -160,8 +188,11 @@ RunPlan buildRun(const LoadedCase& loaded) {
                          (settings.timeStep < safe.contactDuration / kDefaultStepFraction ? "; finer to resolve the damping"
                                                                                           : "") + ")");
   } else {
-    errors.error(sim.where, "cannot derive a time step: no particles can touch anything; give 'time_step'");
-    settings.timeStep = settings.endTime;  // only to build the scene for the remaining checks
+    // Nothing can touch: free flight under gravity is integrated exactly by velocity Verlet at any step, so
+    // the step only sets how often outputs and boundaries can act.
+    settings.timeStep = settings.endTime / kFreeFlightSteps;
+    plan.notes.push_back("time step " + formatNumber(settings.timeStep) + " s = end_time/" +
+                         formatNumber(kFreeFlightSteps) + " (no particle can touch another or a wall)");
   }
 
   // A periodic axis must be long enough that a particle never meets two images of the same neighbour:

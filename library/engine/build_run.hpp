@@ -6,6 +6,7 @@
 
 #include "case/load_case.hpp"
 #include "engine/checkpoint.hpp"
+#include "engine/resource_guard.hpp"
 #include "engine/simulation.hpp"
 #include "io/output.hpp"
 #include "stages/stage.hpp"
@@ -23,7 +24,8 @@ struct RunPlan {
 };
 
 // Throws CaseError (with file:line:col) for problems only visible once things are built: overlapping
-// particles, a time step too large for the stiffness, a missing contact law, a domain too small.
-RunPlan buildRun(const LoadedCase& loaded);
+// particles, a time step too large for the stiffness, a missing contact law, a domain too small, a wall
+// across a periodic axis, more particles than memory holds (`limits`).
+RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits = {});
 
 }  // namespace dpm

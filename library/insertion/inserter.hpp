@@ -2,6 +2,7 @@
 // Inserters create particles: before the first step (insert), during the run (duringRun), or both.
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "params/params.hpp"
@@ -13,6 +14,14 @@ class BinaryReader;
 class BinaryWriter;
 class BuildContext;
 class Catalog;
+
+// How many particles an insertion will create, estimated from its keys before anything is allocated, for the
+// resource guard (engine/resource_guard.hpp).
+struct PlannedParticles {
+  double count = 0;       // an estimate from above; may be huge or infinite for a case that asks too much
+  SourceLocation where;   // the key that sets it
+  std::string basis;      // how it was estimated, for the message ("lattice sites", "rate x duration")
+};
 
 class Inserter {
  public:
@@ -27,6 +36,8 @@ class Inserter {
   virtual double largestRadius() const { return 0; }
   virtual double smallestRadius() const { return 0; }
   virtual std::vector<int> runTimeSpecies() const { return {}; }
+  // What insert() (or, for a run-time inserter, the whole run) will create.
+  virtual PlannedParticles planned() const = 0;
   // Checkpoints: what a run-time inserter remembers between steps.
   virtual void saveState(BinaryWriter&) const {}
   virtual void restoreState(BinaryReader&) {}

@@ -1,5 +1,6 @@
 // Initial insertion: one particle, a lattice, or random positions without overlap in a box.
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <unordered_map>
@@ -34,7 +35,7 @@ void commonKeys(Spec& s) {
 struct Common {
   std::vector<int> species;
   std::vector<double> densities;  // of each species above
-  std::discrete_distribution<int> speciesPick;
+  mutable std::discrete_distribution<int> speciesPick;  // drawing changes its state, not the mixture
   std::unique_ptr<SizeDistribution> radius;
   Vec3 velocity;
   double randomVelocity;
@@ -59,7 +60,7 @@ struct Common {
 
   // Which of the species (an index into `species` and `densities`). One species draws no random number,
   // so that a single-species scene does not depend on this.
-  std::size_t pick(std::mt19937_64& rng) {
+  std::size_t pick(std::mt19937_64& rng) const {
     return species.size() == 1 ? 0 : static_cast<std::size_t>(speciesPick(rng));
   }
 
@@ -105,11 +106,42 @@ Vec3 randomCentre(const Box& region, double r, const Topology& topology, std::mt
   return x;
 }
 
+// Particles start inside the domain (it bounds the neighbour search and, across periodic axes, is the period).
+// A relative tolerance lets a region equal to the domain pass despite round-off in unit conversion.
+bool insideDomain(const Vec3& x, const Box& domain) {
+  const double tolerance = 1e-9 * domain.size().maxCoeff();
+  return ((x.array() >= domain.min.array() - tolerance) && (x.array() <= domain.max.array() + tolerance)).all();
+}
+
+std::string describeBox(const Box& b) {
+  std::ostringstream s;
+  s << "[" << formatNumber(b.min.x()) << ", " << formatNumber(b.min.y()) << ", " << formatNumber(b.min.z()) << "] to ["
+    << formatNumber(b.max.x()) << ", " << formatNumber(b.max.y()) << ", " << formatNumber(b.max.z()) << "] m";
+  return s.str();
+}
+
+Box requireRegionInDomain(const Params& p, const BuildContext& context) {
+  const Box region = readBox(p, "region");
+  if (!insideDomain(region.min, context.domain) || !insideDomain(region.max, context.domain))
+    throw CaseError(p.whereOf("region"), "the region " + describeBox(region) + " reaches outside the domain " +
+                                             describeBox(context.domain) +
+                                             ": particles must start inside the domain; shrink the region or enlarge "
+                                             "'simulation.domain'");
+  return region;
+}
+
 class SingleParticle final : public Inserter {
  public:
   SingleParticle(const Params& p, BuildContext& context)
       : species_(context.speciesIndex(p, "species")), position_(p.vector("position")), velocity_(p.vector("velocity")),
-        angularVelocity_(p.vector("angular_velocity")), radius_(p.real("radius")) {}
+        angularVelocity_(p.vector("angular_velocity")), radius_(p.real("radius")), where_(p.whereOf("position")) {
+    if (!insideDomain(position_, context.domain))
+      throw CaseError(where_, "the particle's centre [" + formatNumber(position_.x()) + ", " +
+                                  formatNumber(position_.y()) + ", " + formatNumber(position_.z()) +
+                                  "] m lies outside the domain " + describeBox(context.domain) +
+                                  "; move it or enlarge 'simulation.domain'");
+  }
+  PlannedParticles planned() const override { return {1, where_, "one particle"}; }
   void insert(ParticleStore& particles, BuildContext& context) override {
     const auto i = particles.addOwned(position_, velocity_, radius_, context.species[species_].density, species_);
     particles.angularVelocity[i] = angularVelocity_;
@@ -119,31 +151,37 @@ class SingleParticle final : public Inserter {
   int species_;
   Vec3 position_, velocity_, angularVelocity_;
   double radius_;
+  SourceLocation where_;
 };
 
 class LatticeInserter final : public Inserter {
  public:
   LatticeInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(readBox(p, "region")), spacing_(p.real("spacing")), fcc_(p.string("arrangement") == "fcc") {
+      : common_(p, context), region_(requireRegionInDomain(p, context)), spacing_(p.real("spacing")),
+        fcc_(p.string("arrangement") == "fcc"), spacingWhere_(p.whereOf("spacing")) {
     if (spacing_ < 2 * common_.radius->largest())
       throw CaseError(p.whereOf("spacing"), "lattice spacing " + formatNumber(spacing_) +
                                                 " m is smaller than the largest particle diameter " +
                                                 formatNumber(2 * common_.radius->largest()) + " m: the particles would overlap");
   }
 
+  // Counted in floating point: a spacing far too fine for the region must give a huge number, not an overflow.
+  PlannedParticles planned() const override {
+    double sites = static_cast<double>(basis().size());
+    for (int a = 0; a < 3; ++a) sites *= cellsAlong(a);
+    return {sites, spacingWhere_, "lattice sites"};
+  }
+
   void insert(ParticleStore& particles, BuildContext& context) override {
     const std::size_t first = particles.owned();
-    // FCC: cubic cells of side spacing*sqrt(2) with four sites each; the nearest-neighbour distance is `spacing`.
-    const double cell = fcc_ ? spacing_ * std::sqrt(2.0) : spacing_;
-    std::vector<Vec3> basis = {Vec3(0.5, 0.5, 0.5)};
-    if (fcc_) basis = {Vec3(0.25, 0.25, 0.25), Vec3(0.75, 0.75, 0.25), Vec3(0.75, 0.25, 0.75), Vec3(0.25, 0.75, 0.75)};
-    const Vec3 size = region_.size();
-    const auto count = [&](int a) { return static_cast<int>(std::floor(size[a] / cell + 1e-9)); };
-    for (int k = 0; k < count(2); ++k)
-      for (int j = 0; j < count(1); ++j)
-        for (int i = 0; i < count(0); ++i)
-          for (const auto& b : basis) {
-            const Vec3 x = region_.min + cell * (Vec3(i, j, k) + b);
+    const std::vector<Vec3> sites = basis();
+    // The resource guard has refused any lattice with more sites than memory holds, so the counts fit.
+    const auto count = [&](int a) { return static_cast<long long>(cellsAlong(a)); };
+    for (long long k = 0; k < count(2); ++k)
+      for (long long j = 0; j < count(1); ++j)
+        for (long long i = 0; i < count(0); ++i)
+          for (const auto& b : sites) {
+            const Vec3 x = region_.min + cell() * (Vec3(double(i), double(j), double(k)) + b);
             const std::size_t k = common_.pick(context.rng);
             particles.addOwned(x, Vec3::Zero(), common_.radius->sample(context.rng), common_.densities[k],
                                common_.species[k]);
@@ -154,16 +192,39 @@ class LatticeInserter final : public Inserter {
   }
 
  private:
+  // FCC: cubic cells of side spacing*sqrt(2) with four sites each; the nearest-neighbour distance is `spacing`.
+  double cell() const { return fcc_ ? spacing_ * std::sqrt(2.0) : spacing_; }
+  std::vector<Vec3> basis() const {
+    if (fcc_) return {Vec3(0.25, 0.25, 0.25), Vec3(0.75, 0.75, 0.25), Vec3(0.75, 0.25, 0.75), Vec3(0.25, 0.75, 0.75)};
+    return {Vec3(0.5, 0.5, 0.5)};
+  }
+  double cellsAlong(int axis) const { return std::floor(region_.size()[axis] / cell() + 1e-9); }
+
   Common common_;
   Box region_;
   double spacing_;
   bool fcc_;
+  SourceLocation spacingWhere_;
 };
 
 class RandomBoxInserter final : public Inserter {
  public:
   RandomBoxInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(readBox(p, "region")), count_(p.integer("count")), attempts_(p.integer("max_attempts")) {}
+      : common_(p, context), region_(requireRegionInDomain(p, context)), count_(p.integer("count")),
+        attempts_(p.integer("max_attempts")), countWhere_(p.whereOf("count")) {
+    // Random placement without overlap jams long before the densest packings: refuse up front what cannot
+    // fit rather than trying count x max_attempts times. The smallest radius bounds the solid volume from below.
+    const double smallest = common_.radius->smallest();
+    const double solid = static_cast<double>(count_) * 4.0 / 3.0 * std::numbers::pi * smallest * smallest * smallest;
+    const double volume = region_.size().prod();
+    if (solid > kRandomCloseFraction * volume)
+      throw CaseError(countWhere_, formatNumber(static_cast<double>(count_)) + " particles of radius at least " +
+                                       formatNumber(smallest) + " m fill " + formatNumber(100 * solid / volume) +
+                                       "% of the region, more than random packing reaches (" +
+                                       formatNumber(100 * kRandomCloseFraction) +
+                                       "%); lower 'count' or enlarge the region");
+  }
+  PlannedParticles planned() const override { return {static_cast<double>(count_), countWhere_, "'count'"}; }
 
   void insert(ParticleStore& particles, BuildContext& context) override {
     const std::size_t first = particles.owned();
@@ -226,9 +287,12 @@ class RandomBoxInserter final : public Inserter {
   }
 
  private:
+  // Random close packing of equal spheres; random sequential placement jams lower still (about 0.38).
+  static constexpr double kRandomCloseFraction = 0.64;
   Common common_;
   Box region_;
   long long count_, attempts_;
+  SourceLocation countWhere_;
 };
 
 // Insertion during the run: particles appear at random free positions in a box at a rate (number or mass
@@ -237,10 +301,32 @@ class RandomBoxInserter final : public Inserter {
 class RateBoxInserter final : public Inserter {
  public:
   RateBoxInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(readBox(p, "region")), massRate_(p.has("mass_rate")),
+      : common_(p, context), region_(requireRegionInDomain(p, context)), massRate_(p.has("mass_rate")),
         rate_(massRate_ ? p.function("mass_rate") : p.function("rate")), start_(p.real("start")),
         stop_(p.has("stop") ? p.real("stop") : context.endTime), attempts_(p.integer("max_attempts")),
-        topology_(context.topology), domain_(context.domain) {}
+        topology_(context.topology), domain_(context.domain), endTime_(context.endTime),
+        rateWhere_(p.whereOf(massRate_ ? "mass_rate" : "rate")) {}
+
+  // The rate integrated over the insertion window (midpoint rule); a mass rate is divided by the mean mass
+  // of a particle, from radii and species drawn with a fixed seed (the case's random stream is not touched).
+  PlannedParticles planned() const override {
+    const double begin = start_, end = std::min(stop_, endTime_);
+    double total = 0;
+    constexpr int kSamples = 1000;
+    if (end > begin)
+      for (int k = 0; k < kSamples; ++k)
+        total += std::max(0.0, rate_(begin + (k + 0.5) * (end - begin) / kSamples)) * (end - begin) / kSamples;
+    if (massRate_) {
+      std::mt19937_64 rng(1);
+      double mass = 0;
+      for (int k = 0; k < kSamples; ++k) {
+        const double r = common_.radius->sample(rng);
+        mass += common_.densities[common_.pick(rng)] * 4.0 / 3.0 * std::numbers::pi * r * r * r / kSamples;
+      }
+      total /= mass;
+    }
+    return {std::isnan(total) ? std::numeric_limits<double>::infinity() : total, rateWhere_, "rate x duration"};
+  }
 
   void insert(ParticleStore&, BuildContext&) override {}
   bool actsDuringRun() const override { return true; }
@@ -304,6 +390,8 @@ class RateBoxInserter final : public Inserter {
   long long attempts_;
   Topology topology_;
   Box domain_;
+  double endTime_;
+  SourceLocation rateWhere_;
   double owed_ = 0;
   double nextRadius_ = -1;
   std::size_t nextKind_ = 0;

@@ -26,6 +26,7 @@ class CsvOutput : public Output {
   CsvOutput(const Params& p, std::string type)
       : type_(std::move(type)), schedule_(p, {.everySteps = 1}), file_(p.string("file")) {}
 
+  std::vector<std::string> fileNames() const override { return {file_}; }
   void open(const std::filesystem::path& folder) override {
     path_ = folder / file_;
     out_.open(path_, std::ios::trunc);

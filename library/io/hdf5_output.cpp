@@ -86,6 +86,7 @@ class Hdf5Output final : public Output {
   Hdf5Output(const Params& p, double endTime)
       : schedule_(p, {.interval = endTime / 100}), file_(p.string("file")), contacts_(p.boolean("contacts")) {}
 
+  std::vector<std::string> fileNames() const override { return {file_}; }
   void open(const std::filesystem::path& folder) override {
     path_ = folder / file_;
     Hdf5File f = Hdf5File::create(path_);

@@ -21,6 +21,8 @@ class Output {
   virtual void open(const std::filesystem::path& folder) = 0;
   virtual bool due(const Simulation& simulation) = 0;
   virtual void write(const Simulation& simulation) = 0;
+  // The files it writes in the run folder ('*' for a snapshot number), so that two outputs never share one.
+  virtual std::vector<std::string> fileNames() const = 0;
   // Called once after the last step; returns the files a user should open, for the summary.
   virtual std::vector<std::filesystem::path> close(const Simulation& simulation) = 0;
 

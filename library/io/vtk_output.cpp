@@ -53,6 +53,12 @@ class VtkOutput final : public Output {
         walls_{"walls", "vtp", p.boolean("walls"), {}},
         contacts_{"contacts", "vtp", p.boolean("contacts"), {}} {}
 
+  std::vector<std::string> fileNames() const override {
+    std::vector<std::string> names;
+    for (const Series* s : all())
+      if (s->enabled) names.insert(names.end(), {s->prefix + ".pvd", s->prefix + "_*." + s->extension});
+    return names;
+  }
   void open(const std::filesystem::path& folder) override {
     folder_ = folder;
     for (Series* s : all())

@@ -1,5 +1,7 @@
 #include "params/common_specs.hpp"
 
+#include "io/run_paths.hpp"
+
 #include "core/diagnostics.hpp"
 
 namespace dpm {
@@ -19,9 +21,9 @@ Box readBox(const Params& p, const std::string& key) {
 }
 
 void requirePlainFileName(const Params& p, const std::string& key) {
-  const std::string& file = p.string(key);
-  if (file.empty() || file.find('/') != std::string::npos || file.find("..") != std::string::npos)
-    throw CaseError(p.whereOf(key), "'" + key + "' must be a plain file name inside the run folder");
+  if (!isPlainFileName(p.string(key)))
+    throw CaseError(p.whereOf(key), "'" + key + "' must be a plain file name inside the run folder (no '/', no '..', "
+                                    "not starting with '.'), got '" + p.string(key) + "'");
 }
 
 }  // namespace dpm

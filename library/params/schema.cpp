@@ -69,8 +69,9 @@ json valueSchema(const ParamSpec& p) {
     case ParamType::VectorFunction: s = vectorSchema({{"type", {"number", "string"}}}); break;
     case ParamType::ReferenceList: {
       json a = {{"type", "array"}, {"items", {{"type", "string"}}}};
+      a["minItems"] = 1;
       if (p.exactCount) a["minItems"] = a["maxItems"] = *p.exactCount;
-      s = {{"anyOf", {a, {{"type", "string"}}}}};
+      s = {{"anyOf", {a, {{"type", "string"}, {"minLength", 1}}}}};
       break;
     }
     case ParamType::Section: s = specSchema(*p.section, false); break;

@@ -379,6 +379,11 @@ class Validator {
                                    " names, got " + n.kindName());
           return;
         }
+        if (items.empty()) {  // an inserter or a law with no material at all is never meant
+          diag_.error(n.where, "'" + p.name + "' in " + context + " must name at least one " + p.nameSpace +
+                                   ", got an empty list");
+          return;
+        }
         if (p.exactCount && items.size() != *p.exactCount) {
           diag_.error(n.where, "'" + p.name + "' in " + context + " must name exactly " +
                                    std::to_string(*p.exactCount) + " " + p.nameSpace + ", got " +

@@ -2,6 +2,7 @@
 // Analysis stages run after the simulation, in the order the case lists them. Coarse-graining and
 // tracking arrive as further stage types.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace dpm {
@@ -12,6 +13,8 @@ class Simulation;
 class Stage {
  public:
   virtual ~Stage() = default;
+  // The files it writes in the run folder, so that no output or other stage writes them too.
+  virtual std::vector<std::string> fileNames() const = 0;
   // Returns the files it wrote.
   virtual std::vector<std::filesystem::path> run(const Simulation& simulation, const std::filesystem::path& folder) = 0;
 };

@@ -15,6 +15,7 @@ namespace {
 class FinalStateStage final : public Stage {
  public:
   explicit FinalStateStage(std::string file) : file_(std::move(file)) {}
+  std::vector<std::string> fileNames() const override { return {file_}; }
   std::vector<std::filesystem::path> run(const Simulation& s, const std::filesystem::path& folder) override {
     const auto& p = s.particles();
     Vec3 lo = Vec3::Constant(0), hi = Vec3::Constant(0), centre = Vec3::Zero();

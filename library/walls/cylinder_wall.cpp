@@ -16,6 +16,11 @@ class CylinderWall final : public Wall {
   CylinderWall(int species, const Vec3& point, const Vec3& axis, double radius, bool inside, WallMotion motion)
       : Wall(species, point, std::move(motion)), axis_(axis.normalized()), radius_(radius), inside_(inside) {}
 
+  bool invariantAlong(const Vec3& direction) const override {
+    return std::abs(directionToWorld(axis_).dot(direction)) > 1 - 1e-9;
+  }
+  bool unbounded() const override { return true; }
+
   SurfaceMesh surface(const Box& view) const override {
     // A tube as long as the view is wide, centred where the view's centre projects onto the axis.
     const Vec3 axis = directionToWorld(axis_);

@@ -26,6 +26,30 @@ class IntersectionWall final : public Wall {
     for (auto& h : planes_) h.offset -= h.normal.dot(reference);  // body frame
   }
 
+  // A prism along the direction: every face parallel to it.
+  bool invariantAlong(const Vec3& direction) const override {
+    for (const auto& h : planes_)
+      if (std::abs(directionToWorld(h.normal).dot(direction)) > 1e-9) return false;
+    return true;
+  }
+  // Unbounded if some direction v leaves every half-space (normal . v <= 0). Such a cone of directions, when
+  // not zero, has an edge where two faces' planes meet, along the cross product of their normals.
+  bool unbounded() const override {
+    bool anyEdge = false;
+    for (std::size_t a = 0; a < planes_.size(); ++a)
+      for (std::size_t b = a + 1; b < planes_.size(); ++b) {
+        const Vec3 edge = planes_[a].normal.cross(planes_[b].normal);
+        if (edge.norm() < 1e-12) continue;
+        anyEdge = true;
+        for (const double sign : {1.0, -1.0}) {
+          bool leavesAll = true;
+          for (const auto& h : planes_) leavesAll = leavesAll && sign * h.normal.dot(edge) <= 1e-12 * edge.norm();
+          if (leavesAll) return true;
+        }
+      }
+    return !anyEdge;  // all faces parallel: a slab or a half-space
+  }
+
   SurfaceMesh surface(const Box&) const override {  // a bounded solid: drawn whole
     // Each face: the corners (three-plane points) that lie on it and inside all others, ordered by angle.
     SurfaceMesh mesh;

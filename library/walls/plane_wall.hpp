@@ -1,4 +1,6 @@
 #pragma once
+#include <cmath>
+
 #include "walls/wall.hpp"
 
 namespace dpm {
@@ -9,6 +11,8 @@ class PlaneWall final : public Wall {
   PlaneWall(int species, const Vec3& point, const Vec3& normal, WallMotion motion = {});
 
   SurfaceMesh surface(const Box& view) const override;
+  bool invariantAlong(const Vec3& direction) const override { return std::abs(normal().dot(direction)) < 1e-9; }
+  bool unbounded() const override { return true; }
   Vec3 point() const { return reference(); }
   Vec3 normal() const { return directionToWorld(normal_); }
 

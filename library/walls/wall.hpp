@@ -53,6 +53,12 @@ class Wall {
   void advance(double t, double dt);
   virtual SurfaceMesh surface(const Box& view) const = 0;
 
+  // For the periodic-axis rule (engine/scene_rules.hpp): a wall may meet a periodic axis only if a shift
+  // along it leaves the wall unchanged (a plane parallel to it, a cylinder about it) or if the wall is
+  // bounded and lies within the domain along it. `direction` is a unit vector in the world frame.
+  virtual bool invariantAlong(const Vec3& /*direction*/) const { return false; }
+  virtual bool unbounded() const { return false; }
+
   const Vec3& reference() const { return reference_; }
   Vec3 toWorld(const Vec3& local) const { return reference_ + rotation_ * local; }
   Vec3 directionToWorld(const Vec3& local) const { return rotation_ * local; }

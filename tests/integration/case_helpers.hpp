@@ -18,10 +18,10 @@ inline std::filesystem::path scratchDir(const std::string& name) {
   return dir;
 }
 
-inline RunPlan planFromYaml(const std::string& name, const std::string& yaml) {
+inline RunPlan planFromYaml(const std::string& name, const std::string& yaml, const BuildLimits& limits = {}) {
   const auto file = scratchDir(name) / (name + ".yaml");
   std::ofstream(file) << yaml;
-  return buildRun(loadCase(file.string()));
+  return buildRun(loadCase(file.string()), limits);
 }
 
 }  // namespace dpm::test
