@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string>
 
+#include "../scratch_folder.hpp"
 #include "case/load_case.hpp"
 #include "engine/build_run.hpp"
 
@@ -11,15 +12,11 @@ namespace dpm::test {
 
 inline std::filesystem::path sourceDir() { return DPM_SOURCE_DIR; }
 
-inline std::filesystem::path scratchDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dpm_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
+// The case file lives in a scratch folder only while it is built: buildRun reads everything the case names
+// (meshes, relative to the case's folder) and nothing built keeps reading from it.
 inline RunPlan planFromYaml(const std::string& name, const std::string& yaml) {
-  const auto file = scratchDir(name) / (name + ".yaml");
+  const ScratchFolder folder(name);
+  const auto file = folder.path() / (name + ".yaml");
   std::ofstream(file) << yaml;
   return buildRun(loadCase(file.string()));
 }

@@ -31,14 +31,16 @@ void expectQuietRunError(Action&& action, const fs::path& path, const std::strin
 }  // namespace
 
 TEST(Hdf5Output, FileThatCannotBeCreatedIsARunError) {
+  const test::ScratchFolder scratch("h5_create_run");
   RunPlan plan = test::planFromYaml("h5_create", test::packingCase("[{type: hdf5}]", "0.1 s"));
-  const fs::path folder = test::scratchDir("h5_create_run") / "no_such_folder";
+  const fs::path folder = scratch.path() / "no_such_folder";
   expectQuietRunError([&] { plan.outputs[0]->open(folder); }, folder / "particles.h5", "No such file or directory");
 }
 
 TEST(Hdf5Output, FileRemovedDuringTheRunIsARunError) {
+  const test::ScratchFolder scratch("h5_removed_run");
+  const fs::path& folder = scratch.path();
   RunPlan plan = test::planFromYaml("h5_removed", test::packingCase("[{type: hdf5, every_steps: 10}]", "0.1 s"));
-  const fs::path folder = test::scratchDir("h5_removed_run");
   test::OutputDriver run(plan, 5000);
   run.start(folder);
   run.stepTo(15);
@@ -47,8 +49,9 @@ TEST(Hdf5Output, FileRemovedDuringTheRunIsARunError) {
 }
 
 TEST(Hdf5Output, ForeignFileIsNotContinued) {
+  const test::ScratchFolder scratch("h5_foreign_run");
+  const fs::path& folder = scratch.path();
   RunPlan plan = test::planFromYaml("h5_foreign", test::packingCase("[{type: hdf5, every_steps: 10}]", "0.1 s"));
-  const fs::path folder = test::scratchDir("h5_foreign_run");
   test::OutputDriver run(plan, 5000);
   run.start(folder);
   run.stepTo(15);

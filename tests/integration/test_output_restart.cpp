@@ -105,7 +105,8 @@ RunPlan packingPlan(const std::string& name) { return test::planFromYaml(name, t
 }  // namespace
 
 TEST(OutputRestart, ResumedOutputsMatchAnUninterruptedRun) {
-  const fs::path reference = test::scratchDir("restart_reference"), folder = test::scratchDir("restart_resumed");
+  const test::ScratchFolder referenceScratch("restart_reference"), resumedScratch("restart_resumed");
+  const fs::path &reference = referenceScratch.path(), &folder = resumedScratch.path();
   {
     RunPlan plan = packingPlan("restart_a");
     test::OutputDriver run(plan, kEnd);
@@ -176,8 +177,9 @@ TEST(OutputRestart, ResumedOutputsMatchAnUninterruptedRun) {
 }
 
 TEST(OutputRestart, CsvIsCutBackToItsCheckpointLength) {
+  const test::ScratchFolder scratch("csv_cut_run");
+  const fs::path& folder = scratch.path();
   RunPlan plan = test::planFromYaml("csv_cut", test::packingCase("[{type: energy_series, every_steps: 10}]", "0.1 s"));
-  const fs::path folder = test::scratchDir("csv_cut_run");
   test::OutputDriver run(plan, kEnd);
   run.start(folder);
   run.stepTo(95);
@@ -219,12 +221,13 @@ void resumeWith(Output& out, const fs::path& folder, const std::string& bytes) {
 }  // namespace
 
 TEST(OutputRestart, DamagedStateIsAFormatError) {
+  const test::ScratchFolder scratch("damaged_run");
+  const fs::path& folder = scratch.path();
   RunPlan plan = test::planFromYaml(
       "damaged", test::packingCase("[{type: vtk, contacts: true}, {type: hdf5}, {type: energy_series}]", "0.1 s"));
   Output& vtk = *plan.outputs[0];
   Output& hdf5 = *plan.outputs[1];
   Output& csv = *plan.outputs[2];
-  const fs::path folder = test::scratchDir("damaged_run");
 
   BinaryWriter negative = header(0, -1);
   negative.put<std::int64_t>(-3);  // a snapshot count of -3
@@ -264,7 +267,8 @@ TEST(OutputRestart, DamagedStateIsAFormatError) {
 
 TEST(OutputRestart, MissingFilesAreARunErrorNamingThem) {
   const std::string outputs = "[{type: vtk}, {type: hdf5}, {type: particle_trace}]";
-  const fs::path folder = test::scratchDir("missing_run"), empty = test::scratchDir("missing_empty");
+  const test::ScratchFolder runScratch("missing_run"), emptyScratch("missing_empty");
+  const fs::path &folder = runScratch.path(), &empty = emptyScratch.path();
   std::vector<std::string> states;
   {
     RunPlan plan = test::planFromYaml("missing", test::packingCase(outputs, "0.1 s"));
@@ -290,7 +294,8 @@ TEST(OutputRestart, MissingFilesAreARunErrorNamingThem) {
 
 TEST(OutputRestart, ASeriesSwitchedOnAtTheRestartStartsThere) {
   // A restart may change the outputs: the contact network, off before the checkpoint, is on after it.
-  const fs::path folder = test::scratchDir("switch_on_run");
+  const test::ScratchFolder scratch("switch_on_run");
+  const fs::path& folder = scratch.path();
   std::vector<std::string> states;
   {
     RunPlan plan = test::planFromYaml("switch_off", test::packingCase("[{type: vtk, every_steps: 100}]", "0.1 s"));

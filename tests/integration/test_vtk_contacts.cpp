@@ -91,8 +91,9 @@ BruteForce countContacts(const Particles& p) {
 }  // namespace
 
 TEST(VtkContacts, ArraysCoordinationAndNetworkMatchABruteForceCount) {
+  const test::ScratchFolder scratch("vtk_contacts_run");
+  const fs::path& folder = scratch.path();
   RunPlan plan = test::planFromYaml("vtk_contacts", test::packingCase("[{type: vtk, every_steps: 2500, contacts: true}]"));
-  const fs::path folder = test::scratchDir("vtk_contacts_run");
   RunOptions options;
   options.maxSteps = 7600;  // snapshots at steps 0, 2500, 5000, 7500 and the final state at 7600
   runToEnd(plan, folder, options);
@@ -188,8 +189,9 @@ boundaries:
 outputs:
   - {type: vtk, every_steps: 1, contacts: true}
 )";
+  const test::ScratchFolder scratch("vtk_periodic_run");
+  const fs::path& folder = scratch.path();
   RunPlan plan = test::planFromYaml("vtk_periodic", text);
-  const fs::path folder = test::scratchDir("vtk_periodic_run");
   RunOptions options;
   options.maxSteps = 0;  // the initial state only
   runToEnd(plan, folder, options);

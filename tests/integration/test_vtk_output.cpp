@@ -33,8 +33,9 @@ std::vector<std::pair<double, std::string>> pvdEntries(const fs::path& pvd) {
 }  // namespace
 
 TEST(VtkOutput, SettlingSeriesIsCompleteAndReadable) {
+  const test::ScratchFolder scratch("vtk_settling");
+  const fs::path& folder = scratch.path();
   RunPlan plan = buildRun(loadCase((test::sourceDir() / "cases/settling.yaml").string()));
-  const fs::path folder = test::scratchDir("vtk_settling");
   RunOptions options;
   options.maxSteps = 4000;  // 0.013 s at dt = 3.26e-6 s: snapshots at 0, 0.005, 0.01 and the final state
   runToEnd(plan, folder, options);

@@ -86,7 +86,9 @@ namespace {
 // A case with one wall, built through the registry, so that the spec and factory are tested too.
 RunPlan withWall(const std::string& name, const std::string& wall, const std::string& extraFile = "",
                  const std::string& extraText = "", const std::string& particleAt = "[0.5, 0.5, 0.5]") {
-  const auto dir = test::scratchDir(name);
+  // The mesh file is read while building, so the folder may go when this returns.
+  const test::ScratchFolder scratch(name);
+  const auto& dir = scratch.path();
   if (!extraFile.empty()) std::ofstream(dir / extraFile) << extraText;
   const std::string yaml = "simulation: {end_time: 1, time_step: 1e-6, domain: {min: [-1, -1, -1], max: [1, 1, 1]}}\n"
                            "species: [{name: s, density: 1000}]\n"
