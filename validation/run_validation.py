@@ -4,11 +4,16 @@ tolerance and source. Writes results/<check>.png and results/summary.md.
 
     run_validation.py <dpmapp> [--tier fast|long|all] [--only NAME] [--workdir DIR]
 
+Without --workdir the runs go to a temporary folder, removed at the end (DPM_KEEP_TEST_FILES=1 keeps it).
+
 The fast tier runs in CI (ctest label 'validation'); the long tier is `--tier all`.
 """
 import argparse
+import atexit
 import importlib.util
+import os
 import pathlib
+import shutil
 import sys
 import tempfile
 import time
@@ -16,6 +21,13 @@ import time
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import harness  # noqa: E402
+
+
+def remove_scratch(folder):
+    if os.environ.get("DPM_KEEP_TEST_FILES") == "1":
+        print(f"DPM_KEEP_TEST_FILES: kept {folder}", file=sys.stderr)
+    else:
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def main():
@@ -27,6 +39,8 @@ def main():
     parser.add_argument("--results", default=str(HERE / "results"))
     args = parser.parse_args()
     workdir = pathlib.Path(args.workdir or tempfile.mkdtemp(prefix="dpm_validation_"))
+    if not args.workdir:  # a folder of our own: removed at exit unless DPM_KEEP_TEST_FILES=1
+        atexit.register(remove_scratch, workdir)
     results_dir = pathlib.Path(args.results)
     results_dir.mkdir(parents=True, exist_ok=True)
 

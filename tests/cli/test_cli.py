@@ -5,7 +5,9 @@ Exit codes: 0 success, 1 the run failed, 2 the case is invalid, 64 usage error.
 Usage: test_cli.py <path to dpmapp> <source dir>
 """
 import json
+import os
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -41,6 +43,10 @@ def dpmapp(*args, cwd=None):
 class Cli(unittest.TestCase):
     def setUp(self):
         self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="dpm_cli_"))
+        if os.environ.get("DPM_KEEP_TEST_FILES") == "1":
+            print(f"DPM_KEEP_TEST_FILES: kept {self.tmp}", file=sys.stderr)
+        else:
+            self.addCleanup(shutil.rmtree, self.tmp, ignore_errors=True)
 
     def write_case(self, time_step=""):
         case = self.tmp / "tiny.yaml"

@@ -13,6 +13,7 @@ Usage: test_hdf5_layout.py <path to dpmapp> <source dir>   (run with the project
 """
 import csv
 import json
+import os
 import pathlib
 import shutil
 import subprocess
@@ -89,6 +90,11 @@ class Hdf5Layout(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = pathlib.Path(tempfile.mkdtemp(prefix="dpm_hdf5_"))
+        # A class cleanup also runs when setUpClass fails (tearDownClass does not).
+        if os.environ.get("DPM_KEEP_TEST_FILES") == "1":
+            print(f"DPM_KEEP_TEST_FILES: kept {cls.tmp}", file=sys.stderr)
+        else:
+            cls.addClassCleanup(shutil.rmtree, cls.tmp, ignore_errors=True)
         case = cls.tmp / "packing.yaml"
         case.write_text(CASE)
         cls.out = cls.tmp / "run"
@@ -103,7 +109,6 @@ class Hdf5Layout(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         cls.file.close()
-        shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def check_dataset(self, group, name, unit, dtype, columns, rows):
         self.assertIn(name, group, f"{group.name} lacks {name}")
