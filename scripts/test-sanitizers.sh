@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds with AddressSanitizer and UndefinedBehaviorSanitizer (CMake preset 'sanitize', in ./build-sanitize)
 # and runs the fast tests under them: unit, integration, CLI and the bad-case corpus. Any report fails.
+# Temporary files go to build-sanitize/test-tmp, checked to be empty afterwards as in scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

@@ -3,6 +3,7 @@
 # corpus, schema validation of every case and the fast validation tier; then the same tests (without the
 # validation tier) again under AddressSanitizer and UndefinedBehaviorSanitizer (skip with DPM_SANITIZE=0).
 # Long validation runs and benchmarks are not part of it (validation/README.md).
+# The tests' temporary files go to build/test-tmp; ctest fails (test_tmp_clean) if any test leaves one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests' temporary files go to <build>/test-tmp, never to the system's: TMPDIR is honoured by
+# std::filesystem::temp_directory_path, Python's tempfile and mktemp. A first test empties the folder, a last
+# one fails if any test left something in it (fixture test_tmp, tests/test_tmp.sh).
+set(DPM_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${DPM_TEST_TMPDIR})
+
 # Unit and integration tests of the library, in one GoogleTest binary.
 file(GLOB DPM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
@@ -10,7 +16,8 @@ target_link_libraries(dpm_tests PRIVATE dpm GTest::gtest_main VTK::CommonCore VT
 # The restart tests read HDF5 files back with the plain C API.
 target_include_directories(dpm_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(dpm_tests PRIVATE DPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(dpm_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+gtest_discover_tests(dpm_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" ENVIRONMENT "TMPDIR=${DPM_TEST_TMPDIR}"
+                     FIXTURES_REQUIRED test_tmp)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
@@ -56,3 +63,15 @@ set_tests_properties(validation_fast PROPERTIES LABELS "validation" TIMEOUT 1200
 add_test(NAME restart_end_to_end
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(restart_end_to_end PROPERTIES LABELS "cli" TIMEOUT 900)
+
+# Every test above runs with TMPDIR=<build>/test-tmp, after test_tmp_reset and before test_tmp_clean: ctest
+# adds both to any selection of tests and starts the cleanup only once all of them are done, also under -j.
+get_property(dpm_script_tests DIRECTORY PROPERTY TESTS)
+foreach(dpm_test IN LISTS dpm_script_tests)
+  set_property(TEST ${dpm_test} APPEND PROPERTY ENVIRONMENT "TMPDIR=${DPM_TEST_TMPDIR}")
+  set_property(TEST ${dpm_test} APPEND PROPERTY FIXTURES_REQUIRED test_tmp)
+endforeach()
+add_test(NAME test_tmp_reset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.sh reset ${DPM_TEST_TMPDIR})
+add_test(NAME test_tmp_clean COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.sh check ${DPM_TEST_TMPDIR})
+set_tests_properties(test_tmp_reset PROPERTIES FIXTURES_SETUP test_tmp TIMEOUT 60)
+set_tests_properties(test_tmp_clean PROPERTIES FIXTURES_CLEANUP test_tmp TIMEOUT 60)
