@@ -16,6 +16,7 @@ import random
 import re
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -201,6 +202,190 @@ class Restart(unittest.TestCase):
         r = dpmapp("run", CASE, "-o", self.straight)
         self.assertEqual(r.returncode, 64)
         self.assertIn("dpmapp resume", r.stderr)
+
+
+# The scene above with every kind of output, on schedules that --steps stops fall on or between.
+ALL_OUTPUTS = """outputs:
+  - {type: vtk, every_steps: 500, contacts: true}
+  - {type: hdf5, every_steps: 250, contacts: true}
+  - {type: energy_series, every_steps: 100}
+  - {type: particle_trace, every_steps: 50, max_particles: 5}
+"""
+
+# What summary.json may differ in between a run that stopped and went on and one that never stopped: the
+# cost of the run is measured (wall clock, and the memory of each process: peak resident memory and the
+# executable's own before the case). "segments" is the record of the stops themselves, checked apart.
+SUMMARY_MEASURED = ("wall_seconds", "particle_steps_per_second", "peak_memory_bytes", "memory_before_case_bytes",
+                    "run_memory_bytes_per_particle")
+
+
+def all_outputs_case(folder, end_time=None):
+    text = CASE.read_text()
+    start = text.index("outputs:")
+    stop = text.index("checkpoint:")
+    text = text[:start] + ALL_OUTPUTS + "\n" + text[stop:]
+    if end_time:
+        text = text.replace("end_time: 0.06 s", f"end_time: {end_time}")
+    path = folder / ("all_outputs.yaml" if end_time is None else "all_outputs_short.yaml")
+    path.write_text(text)
+    return path
+
+
+def checkpoint_sections(path):
+    """The sections of a checkpoint file (docs/restart.md: a 32-byte header, then name/content strings)."""
+    data = path.read_bytes()
+    assert data[:8] == b"DPMCKPT\n", path
+    sections, at = {}, 32
+    def string():
+        nonlocal at
+        (n,) = struct.unpack_from("<Q", data, at)
+        at += 8 + n
+        return data[at - n:at]
+    while at < len(data):
+        name = string().decode()
+        sections[name] = string()
+    return sections
+
+
+def segments_of(record):
+    """The segments of a run record without their wall-clock seconds."""
+    return [(s["began"], s["start_step"], s["end_step"], s["ended"]) for s in record["segments"]]
+
+
+class StepsThenResume(unittest.TestCase):
+    """`run --steps N` is a planned stop: `resume` then ends with a folder equal, file for file and byte for
+    byte, to that of a run that never stopped; only measured costs and the record of the stops differ."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = pathlib.Path(tempfile.mkdtemp(prefix="dpm_steps_"))
+        cls.case = all_outputs_case(cls.tmp)
+        cls.straight = cls.tmp / "straight"
+        r = dpmapp("run", cls.case, "-o", cls.straight)
+        assert r.returncode == 0, r.stdout + r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def stop(self, folder, step, *command):
+        r = dpmapp(*command, "--steps", step)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual(digest(checkpoints(folder)[-1])[0], step)
+        return r
+
+    def assertSameFolder(self, folder, segments):
+        files = {p.relative_to(folder) for p in folder.rglob("*") if p.is_file()}
+        expected = {p.relative_to(self.straight) for p in self.straight.rglob("*") if p.is_file()}
+        with self.subTest("the same files"):
+            self.assertEqual(sorted(map(str, files - expected)), [], "files the straight run does not have")
+            self.assertEqual(sorted(map(str, expected - files)), [], "files of the straight run missing")
+        for name in sorted(files & expected):
+            mine, theirs = folder / name, self.straight / name
+            with self.subTest(str(name)):
+                if name == pathlib.Path("summary.json"):
+                    a, b = json.loads(mine.read_text()), json.loads(theirs.read_text())
+                    self.assertEqual(segments_of(a), segments)
+                    self.assertEqual(a["segments"][-1]["end_step"], b["segments"][-1]["end_step"])
+                    for s in (a, b):
+                        del s["segments"]
+                        for key in SUMMARY_MEASURED:
+                            del s["cost"][key]
+                    self.assertEqual(a, b)
+                elif name.parts[0] == "checkpoints":
+                    a, b = checkpoint_sections(mine), checkpoint_sections(theirs)
+                    self.assertEqual(a.keys(), b.keys())
+                    for section in a:
+                        if section != "run":  # the run record: the segments, with wall-clock seconds
+                            self.assertEqual(a[section], b[section], f"section {section}")
+                    record = json.loads(a["run"][8:])  # the section holds one string: its length, then JSON
+                    steps = [(s["start_step"], s["end_step"]) for s in record["segments"]]
+                    self.assertEqual(steps[0][0], 0)
+                    self.assertEqual(steps[-1][1], json.loads(b["run"][8:])["segments"][-1]["end_step"])
+                    for k in range(1, len(steps)):
+                        self.assertEqual(steps[k][0], steps[k - 1][1], "segments are contiguous")
+                else:
+                    self.assertTrue(mine.read_bytes() == theirs.read_bytes(), f"{name} differs")
+
+    def test_straight_runs_are_byte_identical(self):
+        # The premise of the comparisons below: nothing but the measured costs depends on when a run ran.
+        time.sleep(1.1)  # a timestamp in seconds would differ
+        again = self.tmp / "again"
+        r = dpmapp("run", self.case, "-o", again)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameFolder(again, [("start", 0, END_STEP, "end")])
+
+    def test_a_steps_stop_says_so_and_writes_no_final_snapshot(self):
+        folder = self.tmp / "stopped"
+        r = self.stop(folder, 2230, "run", self.case, "-o", folder)
+        self.assertIn("stopped at step 2230", r.stdout)
+        self.assertIn("before end_time", r.stdout)
+        self.assertIn(f"dpmapp resume {folder}", r.stdout)
+        summary = json.loads((folder / "summary.json").read_text())
+        self.assertEqual(summary["status"], "stopped")
+        self.assertEqual(summary["segments"][-1]["ended"], "steps")
+        self.assertEqual(summary["time"]["steps"], 2230)
+        self.assertEqual((folder / "energy.csv").read_text().splitlines()[-1].split(",")[0], "2200")
+        self.assertEqual(pvd_entries(folder / "particles.pvd")[-1][1], "particles_000004.vtu")
+        r = self.stop(folder, 3000, "resume", folder)
+        self.assertIn("stopped at step 3000", r.stdout)
+        self.assertEqual(json.loads((folder / "summary.json").read_text())["status"], "stopped")
+
+    def test_steps_then_resume_equals_the_straight_run(self):
+        folder = self.tmp / "one_stop"
+        step = 2230  # between the snapshots and rows of every output, and between checkpoints
+        self.stop(folder, step, "run", self.case, "-o", folder)
+        self.assertEqual(dpmapp("resume", folder).returncode, 0)
+        self.assertSameFolder(folder, [("start", 0, step, "steps"), ("restart", step, END_STEP, "end")])
+
+    def test_two_steps_segments_then_resume_equal_the_straight_run(self):
+        folder = self.tmp / "two_stops"
+        # The first stop falls on a snapshot of every output and on a checkpoint, the second on none.
+        self.stop(folder, 2000, "run", self.case, "-o", folder)
+        self.stop(folder, 3370, "resume", folder)
+        self.assertEqual(dpmapp("resume", folder).returncode, 0)
+        self.assertSameFolder(folder, [("start", 0, 2000, "steps"), ("restart", 2000, 3370, "steps"),
+                                       ("restart", 3370, END_STEP, "end")])
+
+    def test_restart_with_steps_then_resume_equals_the_straight_run(self):
+        folder = self.tmp / "restarted"
+        r = dpmapp("run", all_outputs_case(self.tmp, "0.03 s"), "-o", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        # The stop's checkpoint is among the newest `keep` at the end, unless the resumed run drops it.
+        self.stop(folder, 4410, "run", self.case, "--restart", checkpoints(folder)[-1])
+        self.assertEqual(dpmapp("resume", folder).returncode, 0)
+        self.assertSameFolder(folder, [("start", 0, END_STEP // 2, "end"), ("restart", END_STEP // 2, 4410, "steps"),
+                                       ("restart", 4410, END_STEP, "end")])
+
+    def test_sigterm_then_resume_equals_the_straight_run(self):
+        folder = self.tmp / "signalled"
+        proc = subprocess.Popen([str(DPMAPP), "run", self.case, "-o", folder], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL)
+        while not (folder / "particles.pvd").exists() and proc.poll() is None:
+            time.sleep(0.002)
+        proc.send_signal(signal.SIGTERM)
+        if proc.wait(timeout=120) == 0:
+            self.skipTest("the run ended before the signal arrived")
+        step = digest(checkpoints(folder)[-1])[0]
+        self.assertEqual(dpmapp("resume", folder).returncode, 0)
+        self.assertSameFolder(folder, [("start", 0, step, "signal"), ("restart", step, END_STEP, "end")])
+
+    def test_steps_checkpoints_even_without_at_end_and_says_when_it_cannot(self):
+        for setting, resumable in (("at_end: false", True), ("enabled: false", False)):
+            with self.subTest(setting):
+                case = self.tmp / (setting.split(":")[0] + ".yaml")
+                case.write_text(self.case.read_text().replace("keep: 3", f"keep: 3\n  {setting}"))
+                folder = self.tmp / ("stop_" + setting.split(":")[0])
+                r = dpmapp("run", case, "-o", folder, "--steps", 300)
+                self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+                self.assertIn("stopped at step 300", r.stdout)
+                self.assertEqual(json.loads((folder / "summary.json").read_text())["status"], "stopped")
+                if resumable:
+                    self.assertEqual(digest(checkpoints(folder)[-1])[0], 300)
+                    self.assertIn(f"dpmapp resume {folder}", r.stdout)
+                else:
+                    self.assertEqual(checkpoints(folder), [])
+                    self.assertIn("cannot be resumed", r.stdout)
 
 
 if __name__ == "__main__":
