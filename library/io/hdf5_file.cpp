@@ -37,6 +37,15 @@ H5Handle unlockedAccess() {
   return properties;
 }
 
+// Creation properties without modification times in object headers (HDF5 records them by default, in
+// seconds): the file's bytes then depend only on what was written, so two runs of a case, or a run
+// continued from a checkpoint and one that never stopped, write the same file.
+H5Handle untimed(hid_t propertyClass) {
+  H5Handle properties(H5Pcreate(propertyClass), H5Pclose);
+  H5Pset_obj_track_times(properties.get(), false);
+  return properties;
+}
+
 H5Handle stringType() {
   H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.get(), H5T_VARIABLE);
@@ -98,7 +107,8 @@ void Hdf5File::fail(const std::string& doing) const {
 }
 
 H5Handle Hdf5File::createGroup(hid_t parent, const std::string& name) const {
-  H5Handle g(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  const H5Handle properties = untimed(H5P_GROUP_CREATE);
+  H5Handle g(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, properties.get(), H5P_DEFAULT), H5Gclose);
   if (!g.valid()) fail("cannot create group '" + name + "' in");
   return g;
 }
@@ -194,7 +204,8 @@ void Hdf5File::writeArray(hid_t group, const std::string& name, hid_t fileType, 
                           const std::string& description) const {
   const hsize_t dims[2] = {rows, columns};
   const H5Handle space(H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr), H5Sclose);
-  const H5Handle d(H5Dcreate2(group, name.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  const H5Handle properties = untimed(H5P_DATASET_CREATE);
+  const H5Handle d(H5Dcreate2(group, name.c_str(), fileType, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
                    H5Dclose);
   if (!d.valid()) fail("cannot create dataset '" + name + "' in");
   // An empty dataset (no contacts) has its shape, (0,) or (0, 3), and nothing to write.
@@ -231,7 +242,7 @@ void Hdf5File::createSeries(hid_t parent, const std::string& name, hid_t fileTyp
                             const std::string& description) const {
   const hsize_t none[1] = {0}, unlimited[1] = {H5S_UNLIMITED}, chunk[1] = {512};
   const H5Handle space(H5Screate_simple(1, none, unlimited), H5Sclose);
-  const H5Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  const H5Handle properties = untimed(H5P_DATASET_CREATE);
   H5Pset_chunk(properties.get(), 1, chunk);  // extendible datasets must be chunked
   const H5Handle d(H5Dcreate2(parent, name.c_str(), fileType, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
                    H5Dclose);
