@@ -29,7 +29,8 @@ int dispatch(int argc, char** argv) {
   runCmd->add_option("case", run.casePath, "case file (.yaml or .xml)")->required();
   runCmd->add_option("-o,--output", run.outputFolder, "output folder (default: ./<name>_output)");
   runCmd->add_flag("--overwrite", run.overwrite, "replace an existing output folder");
-  runCmd->add_option("--steps", run.maxSteps, "stop after this many steps");
+  runCmd->add_option("--steps", run.maxSteps,
+                     "stop when the run's step count reaches this, with a checkpoint ('dpmapp resume' goes on)");
   runCmd->add_flag("--progress", run.forceProgress, "show progress even when stderr is not a terminal");
   runCmd->add_option("--restart", run.restartFrom,
                      "continue from this checkpoint, in its run folder; the case may change only end_time, outputs, "
@@ -41,7 +42,7 @@ int dispatch(int argc, char** argv) {
   bool resumeProgress = false;
   auto* resumeCmd = cli.add_subcommand("resume", "continue a stopped run from its newest checkpoint, with its own case");
   resumeCmd->add_option("folder", resumeFolder, "the run folder")->required()->check(CLI::ExistingDirectory);
-  resumeCmd->add_option("--steps", resumeSteps, "stop when the step count reaches this");
+  resumeCmd->add_option("--steps", resumeSteps, "stop again when the run's step count (from its start) reaches this");
   resumeCmd->add_flag("--progress", resumeProgress, "show progress even when stderr is not a terminal");
 
   std::string inspectFile;

@@ -66,6 +66,19 @@ int execute(RunPlan& plan, const fs::path& folder, RunOptions& options, const st
                folder.string());
     return 128 + report.stoppedBySignal;
   }
+  if (report.stoppedAtStepLimit) {  // planned: success, and the run can go on
+    fmt::print("stopped at step {} (--steps {}) before end_time {:.6g} s: t = {:.6g} s, {} particles, wall time "
+               "{:.3g} s ({:.3g} particle-steps/s)\n",
+               report.steps, options.maxSteps, plan.simulation->settings().endTime, plan.simulation->time(),
+               report.particles, report.wallSeconds, report.particleStepsPerSecond);
+    if (!plan.checkpoints.enabled) {
+      fmt::print("this run cannot be resumed: the case disables checkpoints (checkpoint: {{enabled: false}})\n");
+    } else {
+      if (!report.lastCheckpoint.empty()) fmt::print("checkpoint {}\n", report.lastCheckpoint.string());
+      fmt::print("continue with: dpmapp resume {}\n", folder.string());
+    }
+    return kOk;
+  }
   fmt::print("done: {} steps, {} particles, t = {:.6g} s, wall time {:.3g} s ({:.3g} particle-steps/s)\n",
              report.steps, report.particles, plan.simulation->time(), report.wallSeconds,
              report.particleStepsPerSecond);

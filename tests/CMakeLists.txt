@@ -42,7 +42,7 @@ add_test(NAME mpirun_one_rank
                  --overwrite)
 set_tests_properties(mpirun_one_rank PROPERTIES LABELS "cli" TIMEOUT 120
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-                     PASS_REGULAR_EXPRESSION "done: 50 steps, 8000 particles")
+                     PASS_REGULAR_EXPRESSION "stopped at step 50 .*8000 particles")
 
 # The fast tier of the validation suite (validation/run_validation.py): analytic and published references.
 # Figures and the summary go to the build folder; `validation/results/` holds the committed copy.

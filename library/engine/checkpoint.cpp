@@ -121,10 +121,14 @@ CheckpointContents captureCheckpoint(const RunPlan& plan, const CaseSource& sour
 }
 
 fs::path writeCheckpoint(const RunPlan& plan, const CaseSource& source, const std::string& runRecord,
-                         const fs::path& runFolder, int keep) {
+                         const fs::path& runFolder, int keep, const fs::path& supersedes) {
   fs::create_directories(checkpointFolder(runFolder));
   const fs::path file = checkpointFileFor(runFolder, plan.simulation->steps());
   writeCheckpointFile(file, captureCheckpoint(plan, source, runRecord));
+  if (!supersedes.empty() && supersedes != file) {
+    std::error_code ec;
+    fs::remove(supersedes, ec);  // before counting `keep`: it is not one of the run's own
+  }
   const auto all = listCheckpoints(runFolder);
   for (std::size_t k = static_cast<std::size_t>(std::max(keep, 1)); k < all.size(); ++k) {
     std::error_code ec;

@@ -39,9 +39,11 @@ std::vector<std::filesystem::path> listCheckpoints(const std::filesystem::path& 
 std::filesystem::path runFolderOf(const std::filesystem::path& checkpointFile);
 
 CheckpointContents captureCheckpoint(const RunPlan& plan, const CaseSource& source, const std::string& runRecord);
-// Writes a checkpoint of the plan's current state and deletes all but the newest `keep`. Returns its path.
+// Writes a checkpoint of the plan's current state, then deletes `supersedes` (if given) and all but the
+// newest `keep`. Returns its path.
 std::filesystem::path writeCheckpoint(const RunPlan& plan, const CaseSource& source, const std::string& runRecord,
-                                      const std::filesystem::path& runFolder, int keep);
+                                      const std::filesystem::path& runFolder, int keep,
+                                      const std::filesystem::path& supersedes = {});
 
 // Throws CaseError if `now` differs from the case stored in the checkpoint in anything but what a restart
 // may change (simulation.end_time, outputs, stages, checkpoint); the error names every differing key.

@@ -19,13 +19,14 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const RunOptions& options) {
   Simulation& sim = *plan.simulation;
   const double dt = sim.settings().timeStep;
-  auto finished = [&](long steps, double time) {
-    return time >= sim.settings().endTime - 0.5 * dt || (options.maxSteps >= 0 && steps >= options.maxSteps);
-  };
-  // Contacts are recorded only for the force computations whose results an output will write.
+  auto atEnd = [&](double time) { return time >= sim.settings().endTime - 0.5 * dt; };
+  // --steps is a planned stop before the end: like a signal, it leaves the outputs open and a checkpoint.
+  auto atStepLimit = [&] { return options.maxSteps >= 0 && sim.steps() >= options.maxSteps && !atEnd(sim.time()); };
+  // Contacts are recorded only for the force computations whose results an output will write
+  // (`last`: close() writes the final state, at the end only).
   auto recordIfNeeded = [&](double time, long steps) {
     bool needed = false;
-    for (auto& out : plan.outputs) needed = needed || out->needsContacts(time, steps, dt, finished(steps, time));
+    for (auto& out : plan.outputs) needed = needed || out->needsContacts(time, steps, dt, atEnd(time));
     sim.recordContacts(needed);
   };
   auto writeDue = [&] {
@@ -41,6 +42,11 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
     recordIfNeeded(sim.time(), sim.steps());
     sim.ensureForces();
   }
+  // A checkpoint that exists only because the run stopped there (off the case's schedule) is one an
+  // uninterrupted run would not have: it goes once this run has written a later one.
+  std::filesystem::path superseded;
+  if (options.restart && !history.segments().empty() && history.segments().back().offSchedule)
+    superseded = checkpointFileFor(folder, sim.steps());
   history.beginSegment(sim.time(), sim.steps(), options.restart ? "restart" : "start");
 
   CheckpointPolicy& policy = plan.checkpoints;
@@ -49,32 +55,48 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   auto lastCheckpointAt = start;
   RunReport report;
   long lastCheckpointStep = options.restart ? sim.steps() : -1;
-  auto checkpoint = [&](const char* why) {
+  bool stopCheckpointOffSchedule = false;  // for the summary's record of this segment
+  auto checkpoint = [&](const char* why, bool offSchedule = false) {
     if (!policy.enabled || sim.steps() == lastCheckpointStep) return;
-    history.endSegment(sim.time(), sim.steps(), secondsSince(start), why);
-    report.lastCheckpoint = writeCheckpoint(plan, options.source, history.toJson(), folder, policy.keep);
+    stopCheckpointOffSchedule = offSchedule;
+    history.endSegment(sim.time(), sim.steps(), secondsSince(start), why, offSchedule);
+    report.lastCheckpoint = writeCheckpoint(plan, options.source, history.toJson(), folder, policy.keep, superseded);
+    superseded.clear();
     history.reopenSegment();
     lastCheckpointStep = sim.steps();
     lastCheckpointAt = Clock::now();
   };
+  // At a stop, before the trigger has seen this step: would an uninterrupted run checkpoint here too?
+  // (Not at the step the segment began with: the trigger passes over the events up to it.)
+  auto offSchedule = [&] {
+    return sim.steps() == history.segmentStartStep() ||
+           !(policy.trigger && policy.trigger->wouldBeDue(sim.time(), sim.steps(), dt));
+  };
 
   if (!options.restart) writeDue();
   Progress progress(options.progress, sim.settings().endTime);
-  while (!finished(sim.steps(), sim.time())) {
+  report.stoppedAtStepLimit = atStepLimit();  // e.g. resume --steps at or below the checkpoint's step
+  while (!report.stoppedAtStepLimit && !atEnd(sim.time())) {
     recordIfNeeded(sim.time() + dt, sim.steps() + 1);
     sim.step();
     writeDue();
     progress.update(sim.time(), sim.steps(), sim.particles().owned());
     if (options.stopRequest && *options.stopRequest) {
       report.stoppedBySignal = *options.stopRequest;
-      checkpoint("signal");
+      checkpoint("signal", offSchedule());
+      break;
+    }
+    if (atStepLimit()) {
+      report.stoppedAtStepLimit = true;
       break;
     }
     const bool triggered = policy.trigger && policy.trigger->due(sim.time(), sim.steps(), dt);
     if (triggered || secondsSince(lastCheckpointAt) >= policy.wallSeconds) checkpoint("checkpoint");
   }
   progress.finish();
-  const bool complete = report.stoppedBySignal == 0;
+  // Written whatever at_end says: a stop is meant to be continued.
+  if (report.stoppedAtStepLimit) checkpoint("steps", offSchedule());
+  const bool complete = report.stoppedBySignal == 0 && !report.stoppedAtStepLimit;
   if (complete) {
     for (auto& out : plan.outputs)
       for (auto& f : out->close(sim)) report.files.push_back(f);
@@ -89,9 +111,10 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   if (complete)
     for (auto& stage : plan.stages)
       for (auto& f : stage->run(sim, folder)) report.files.push_back(f);
-  history.endSegment(sim.time(), sim.steps(), report.wallSeconds, complete ? "end" : "signal");
-  report.files.push_back(writeRunSummary(folder, plan, history, complete ? "complete" : "interrupted",
-                                            options.baselineMemoryBytes));
+  const char* ended = complete ? "end" : report.stoppedAtStepLimit ? "steps" : "signal";
+  history.endSegment(sim.time(), sim.steps(), report.wallSeconds, ended, stopCheckpointOffSchedule);
+  const char* status = complete ? "complete" : report.stoppedAtStepLimit ? "stopped" : "interrupted";
+  report.files.push_back(writeRunSummary(folder, plan, history, status, options.baselineMemoryBytes));
   return report;
 }
 

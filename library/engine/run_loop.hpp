@@ -1,6 +1,6 @@
 #pragma once
-// Runs a plan to its end time: steps, outputs on their triggers, checkpoints, a stop on request (signal),
-// then the stages and summary.json.
+// Runs a plan to its end time: steps, outputs on their triggers, checkpoints, a stop on request (signal,
+// --steps), then the stages and summary.json.
 #include <csignal>
 #include <filesystem>
 #include <string>
@@ -16,13 +16,16 @@ struct RunReport {
   double wallSeconds = 0;        // stepping and output, this session
   double particleStepsPerSecond = 0;
   int stoppedBySignal = 0;       // the signal that stopped the run early, or 0
+  bool stoppedAtStepLimit = false;  // RunOptions::maxSteps reached before end_time
   std::filesystem::path lastCheckpoint;
   std::vector<std::filesystem::path> files;  // what the user should open
 };
 
 struct RunOptions {
   bool progress = false;
-  long maxSteps = -1;  // stop early after this many steps (tests), -1 = run to end_time
+  // Stop when the run's step count (from its start, not the restart's) reaches this, -1 = run to end_time.
+  // A planned stop: a checkpoint, the outputs left open (no final snapshot), no stages, status "stopped".
+  long maxSteps = -1;
   // Set (by a signal handler) to the signal's number to stop after the current step with a checkpoint.
   const volatile std::sig_atomic_t* stopRequest = nullptr;
   const CheckpointContents* restart = nullptr;  // continue from this checkpoint instead of starting

@@ -31,7 +31,7 @@ RunHistory RunHistory::fromJson(const std::string& text) {
       h.segments_.push_back({s.at("began").get<std::string>(), s.at("start_time").get<double>(),
                              s.at("end_time").get<double>(), s.at("start_step").get<long>(),
                              s.at("end_step").get<long>(), s.at("wall_seconds").get<double>(),
-                             s.at("ended").get<std::string>()});
+                             s.at("ended").get<std::string>(), s.value("off_schedule_checkpoint", false)});
   } catch (const json::exception& e) {
     throw FormatError(std::string("the run record in the checkpoint cannot be read: ") + e.what());
   }
@@ -40,32 +40,34 @@ RunHistory RunHistory::fromJson(const std::string& text) {
 
 std::string RunHistory::toJson() const {
   json segments = json::array();
-  for (const auto& s : segments_)
-    segments.push_back({{"began", s.began},
-                        {"start_time", s.startTime},
-                        {"end_time", s.endTime},
-                        {"start_step", s.startStep},
-                        {"end_step", s.endStep},
-                        {"wall_seconds", s.wallSeconds},
-                        {"ended", s.ended}});
+  for (const auto& s : segments_) {
+    json segment = {{"began", s.began},        {"start_time", s.startTime},     {"end_time", s.endTime},
+                    {"start_step", s.startStep}, {"end_step", s.endStep},       {"wall_seconds", s.wallSeconds},
+                    {"ended", s.ended}};
+    if (s.offSchedule) segment["off_schedule_checkpoint"] = true;  // only then: older records lack it
+    segments.push_back(std::move(segment));
+  }
   return json{{"segments", segments}}.dump();
 }
 
 void RunHistory::beginSegment(double time, long step, const std::string& how) {
-  segments_.push_back({how, time, time, step, step, 0, ""});
+  segments_.push_back({how, time, time, step, step, 0, "", false});
 }
 
-void RunHistory::endSegment(double time, long step, double wallSeconds, const std::string& why) {
+void RunHistory::endSegment(double time, long step, double wallSeconds, const std::string& why, bool offSchedule) {
   if (segments_.empty()) return;
   auto& s = segments_.back();
   s.endTime = time;
   s.endStep = step;
   s.wallSeconds = wallSeconds;
   s.ended = why;
+  s.offSchedule = offSchedule;
 }
 
 void RunHistory::reopenSegment() {
-  if (!segments_.empty()) segments_.back().ended.clear();
+  if (segments_.empty()) return;
+  segments_.back().ended.clear();
+  segments_.back().offSchedule = false;
 }
 
 double RunHistory::totalWallSeconds() const {

@@ -1,5 +1,5 @@
 #pragma once
-// The record of a run across restarts (segments: start or restart -> checkpoint, signal or end), kept in
+// The record of a run across restarts (segments: start or restart -> checkpoint, signal, steps or end), kept in
 // every checkpoint, and summary.json: counts, times, the energy balance and the cost of the run.
 #include <filesystem>
 #include <string>
@@ -16,14 +16,16 @@ class RunHistory {
     double startTime = 0, endTime = 0;
     long startStep = 0, endStep = 0;
     double wallSeconds = 0;
-    std::string ended;  // "checkpoint", "signal", "end", or "" while it runs
+    std::string ended;  // "checkpoint", "signal", "steps" (--steps), "end", or "" while it runs
+    // The checkpoint at its end exists only because the run stopped there, off the case's schedule.
+    bool offSchedule = false;
   };
   static RunHistory fromJson(const std::string& text);  // throws FormatError
   std::string toJson() const;
 
   void beginSegment(double time, long step, const std::string& how);
   // Closes the current segment here; reopenSegment() continues it (a checkpoint records it as closed).
-  void endSegment(double time, long step, double wallSeconds, const std::string& why);
+  void endSegment(double time, long step, double wallSeconds, const std::string& why, bool offSchedule = false);
   void reopenSegment();
   long segmentStartStep() const { return segments_.empty() ? 0 : segments_.back().startStep; }
   const std::vector<Segment>& segments() const { return segments_; }
@@ -33,7 +35,8 @@ class RunHistory {
   std::vector<Segment> segments_;
 };
 
-// Writes <folder>/summary.json (atomically) and returns its path. `status`: "complete" or "interrupted".
+// Writes <folder>/summary.json (atomically) and returns its path. `status`: "complete", "stopped" (--steps)
+// or "interrupted" (signal).
 std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const RunPlan& plan,
                                       const RunHistory& history, const std::string& status, double baselineMemoryBytes);
 

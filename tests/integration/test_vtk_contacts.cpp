@@ -91,11 +91,11 @@ BruteForce countContacts(const Particles& p) {
 }  // namespace
 
 TEST(VtkContacts, ArraysCoordinationAndNetworkMatchABruteForceCount) {
-  RunPlan plan = test::planFromYaml("vtk_contacts", test::packingCase("[{type: vtk, every_steps: 2500, contacts: true}]"));
+  // 7,600 steps of 2e-5 s: snapshots at steps 0, 2500, 5000, 7500 and the final state at 7600.
+  RunPlan plan = test::planFromYaml("vtk_contacts",
+                                    test::packingCase("[{type: vtk, every_steps: 2500, contacts: true}]", "0.152 s"));
   const fs::path folder = test::scratchDir("vtk_contacts_run");
-  RunOptions options;
-  options.maxSteps = 7600;  // snapshots at steps 0, 2500, 5000, 7500 and the final state at 7600
-  runToEnd(plan, folder, options);
+  runToEnd(plan, folder, RunOptions{});
 
   int snapshotsWithContacts = 0;
   for (int k = 0; k < 5; ++k) {

@@ -36,11 +36,12 @@ TEST(VtkOutput, SettlingSeriesIsCompleteAndReadable) {
   RunPlan plan = buildRun(loadCase((test::sourceDir() / "cases/settling.yaml").string()));
   const fs::path folder = test::scratchDir("vtk_settling");
   RunOptions options;
-  options.maxSteps = 4000;  // 0.013 s at dt = 3.26e-6 s: snapshots at 0, 0.005, 0.01 and the final state
+  // 0.013 s at dt = 3.26e-6 s: snapshots at 0, 0.005 and 0.01 s; a --steps stop writes no final snapshot.
+  options.maxSteps = 4000;
   runToEnd(plan, folder, options);
 
   const auto particles = pvdEntries(folder / "particles.pvd");
-  ASSERT_EQ(particles.size(), 4u);
+  ASSERT_EQ(particles.size(), 3u);
   std::size_t files = 0;
   for (const auto& entry : fs::directory_iterator(folder)) files += entry.path().extension() == ".vtu";
   EXPECT_EQ(files, particles.size()) << "every snapshot on disk is in the .pvd, once";
