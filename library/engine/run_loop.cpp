@@ -90,6 +90,9 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
       report.stoppedAtStepLimit = true;
       break;
     }
+    // The end checkpoint (after close()) stands for one the trigger would write here, so that the run
+    // record says the run ended.
+    if (atEnd(sim.time()) && policy.atEnd) break;
     const bool triggered = policy.trigger && policy.trigger->due(sim.time(), sim.steps(), dt);
     if (triggered || secondsSince(lastCheckpointAt) >= policy.wallSeconds) checkpoint("checkpoint");
   }
