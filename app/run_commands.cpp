@@ -106,7 +106,7 @@ int guarded(Body&& body) {
   }
 }
 
-int restart(const RunArguments& args) {
+int restart(const RunArguments& args, double baselineMemoryBytes) {
   const CheckpointContents checkpoint = readCheckpointFile(args.restartFrom);
   const fs::path folder = runFolderOf(args.restartFrom);
   if (!args.outputFolder.empty() && fs::absolute(args.outputFolder).lexically_normal() != folder) {
@@ -122,6 +122,7 @@ int restart(const RunArguments& args) {
   options.maxSteps = args.maxSteps;
   options.restart = &checkpoint;
   options.source = CaseSource::read(args.casePath);
+  options.baselineMemoryBytes = baselineMemoryBytes;
   recordCase(folder, loaded, options.source);
   return execute(plan, folder, options,
                  fmt::format("continuing from t = {:.6g} s (step {}) of", checkpoint.time, checkpoint.step));
@@ -131,8 +132,8 @@ int restart(const RunArguments& args) {
 
 int runCommand(const RunArguments& args) {
   return guarded([&] {
-    if (!args.restartFrom.empty()) return restart(args);
     const double baseline = residentMemoryBytes();
+    if (!args.restartFrom.empty()) return restart(args, baseline);
     const LoadedCase loaded = loadCase(args.casePath);
     RunPlan plan = buildRun(loaded);
     const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
@@ -158,6 +159,7 @@ int runCommand(const RunArguments& args) {
 
 int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgress) {
   return guarded([&] {
+    const double baseline = residentMemoryBytes();
     const fs::path folder = fs::absolute(folderName).lexically_normal();
     const auto candidates = listCheckpoints(folder);
     if (candidates.empty()) {
@@ -188,6 +190,7 @@ int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgre
     options.maxSteps = maxSteps;
     options.restart = &*checkpoint;
     options.source = {checkpoint->casePath, checkpoint->caseFormat, checkpoint->caseText};
+    options.baselineMemoryBytes = baseline;
     return execute(plan, folder, options,
                    fmt::format("resuming from t = {:.6g} s (step {}) of", checkpoint->time, checkpoint->step));
   });
