@@ -66,6 +66,19 @@ int execute(RunPlan& plan, const fs::path& folder, RunOptions& options, const st
                folder.string());
     return 128 + report.stoppedBySignal;
   }
+  if (report.stoppedAtStepLimit) {  // planned: success, and the run can go on
+    fmt::print("stopped at step {} (--steps {}) before end_time {:.6g} s: t = {:.6g} s, {} particles, wall time "
+               "{:.3g} s ({:.3g} particle-steps/s)\n",
+               report.steps, options.maxSteps, plan.simulation->settings().endTime, plan.simulation->time(),
+               report.particles, report.wallSeconds, report.particleStepsPerSecond);
+    if (!plan.checkpoints.enabled) {
+      fmt::print("this run cannot be resumed: the case disables checkpoints (checkpoint: {{enabled: false}})\n");
+    } else {
+      if (!report.lastCheckpoint.empty()) fmt::print("checkpoint {}\n", report.lastCheckpoint.string());
+      fmt::print("continue with: dpmapp resume {}\n", folder.string());
+    }
+    return kOk;
+  }
   fmt::print("done: {} steps, {} particles, t = {:.6g} s, wall time {:.3g} s ({:.3g} particle-steps/s)\n",
              report.steps, report.particles, plan.simulation->time(), report.wallSeconds,
              report.particleStepsPerSecond);
@@ -93,7 +106,7 @@ int guarded(Body&& body) {
   }
 }
 
-int restart(const RunArguments& args) {
+int restart(const RunArguments& args, double baselineMemoryBytes) {
   const CheckpointContents checkpoint = readCheckpointFile(args.restartFrom);
   const fs::path folder = runFolderOf(args.restartFrom);
   if (!args.outputFolder.empty() && fs::absolute(args.outputFolder).lexically_normal() != folder) {
@@ -109,6 +122,7 @@ int restart(const RunArguments& args) {
   options.maxSteps = args.maxSteps;
   options.restart = &checkpoint;
   options.source = CaseSource::read(args.casePath);
+  options.baselineMemoryBytes = baselineMemoryBytes;
   recordCase(folder, loaded, options.source);
   return execute(plan, folder, options,
                  fmt::format("continuing from t = {:.6g} s (step {}) of", checkpoint.time, checkpoint.step));
@@ -118,8 +132,8 @@ int restart(const RunArguments& args) {
 
 int runCommand(const RunArguments& args) {
   return guarded([&] {
-    if (!args.restartFrom.empty()) return restart(args);
     const double baseline = residentMemoryBytes();
+    if (!args.restartFrom.empty()) return restart(args, baseline);
     const LoadedCase loaded = loadCase(args.casePath);
     RunPlan plan = buildRun(loaded, args.limits);
     const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
@@ -145,6 +159,7 @@ int runCommand(const RunArguments& args) {
 
 int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgress, const BuildLimits& limits) {
   return guarded([&] {
+    const double baseline = residentMemoryBytes();
     const fs::path folder = fs::absolute(folderName).lexically_normal();
     const auto candidates = listCheckpoints(folder);
     if (candidates.empty()) {
@@ -175,6 +190,7 @@ int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgre
     options.maxSteps = maxSteps;
     options.restart = &*checkpoint;
     options.source = {checkpoint->casePath, checkpoint->caseFormat, checkpoint->caseText};
+    options.baselineMemoryBytes = baseline;
     return execute(plan, folder, options,
                    fmt::format("resuming from t = {:.6g} s (step {}) of", checkpoint->time, checkpoint->step));
   });

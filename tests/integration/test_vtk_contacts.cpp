@@ -91,12 +91,12 @@ BruteForce countContacts(const Particles& p) {
 }  // namespace
 
 TEST(VtkContacts, ArraysCoordinationAndNetworkMatchABruteForceCount) {
+  // 7,600 steps of 2e-5 s: snapshots at steps 0, 2500, 5000, 7500 and the final state at 7600.
   const test::ScratchFolder scratch("vtk_contacts_run");
   const fs::path& folder = scratch.path();
-  RunPlan plan = test::planFromYaml("vtk_contacts", test::packingCase("[{type: vtk, every_steps: 2500, contacts: true}]"));
-  RunOptions options;
-  options.maxSteps = 7600;  // snapshots at steps 0, 2500, 5000, 7500 and the final state at 7600
-  runToEnd(plan, folder, options);
+  RunPlan plan = test::planFromYaml("vtk_contacts",
+                                    test::packingCase("[{type: vtk, every_steps: 2500, contacts: true}]", "0.152 s"));
+  runToEnd(plan, folder, RunOptions{});
 
   int snapshotsWithContacts = 0;
   for (int k = 0; k < 5; ++k) {
