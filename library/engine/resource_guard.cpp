@@ -63,7 +63,8 @@ void checkResources(const std::vector<std::unique_ptr<Inserter>>& inserters, boo
       errors.error(where, what + " " + formatNumber(count) + " particles, more than dpmapp handles in one run (" +
                               formatNumber(kMaxParticles) + ")");
     else
-      errors.error(where, what + " " + formatNumber(count) + " particles, which need about " +
+      errors.error(where, what + " " + formatNumber(count) + (count == 1 ? " particle" : " particles") +
+                              ", which need about " +
                               formatBytes(count * kBudgetBytesPerParticle) + " at " +
                               formatNumber(kBudgetBytesPerParticle) + " B per particle, more than " + limitName);
   };

@@ -126,5 +126,31 @@ walls:
         # Stopped by the overlap guard or, failing that, by the finite-state check; either names particle 0.
         self.assertRegex(run.stderr, r"particle 0 (has a non-finite state|and wall \d overlap by)")
 
+    def test_run_name_cannot_lead_out_of_the_working_folder(self):
+        # Issue 10.7: `simulation.name: ../../escape` without -o made the run folder two levels up.
+        work = self.tmp / "a" / "b"
+        work.mkdir(parents=True)
+        case = work / "escape.yaml"
+        case.write_text(TINY.replace("TIME_STEP", "name: ../../escape"))
+        run = dpmapp("run", case.name, cwd=work)
+        self.assertEqual(run.returncode, 2, run.stdout + run.stderr)
+        self.assertIn("escape.yaml:5:9: error: 'name' must be a plain name", run.stderr)
+        self.assertEqual(sorted(p.relative_to(self.tmp).as_posix() for p in self.tmp.rglob("*")),
+                         ["a", "a/b", "a/b/escape.yaml"], "nothing written anywhere")
+
+    def test_max_memory_refuses_a_case_that_would_not_fit(self):
+        # The resource guard: 1 particle budgets 1 KiB, so a 100-byte limit refuses it at its 'position' key.
+        case = self.write_case()
+        run = dpmapp("run", case, "-o", self.tmp / "never", "--max-memory", "100B")
+        self.assertEqual(run.returncode, 2, run.stdout + run.stderr)
+        self.assertIn("tiny.yaml:11:60: error: this insertion (one particle) would create 1 particle,", run.stderr)
+        self.assertIn("more than the limit --max-memory 100 B", run.stderr)
+        self.assertFalse((self.tmp / "never").exists())
+        self.assertEqual(dpmapp("check", case, "--max-memory", "1MiB").returncode, 0)
+        bad = dpmapp("check", case, "--max-memory", "plenty")
+        self.assertEqual(bad.returncode, 64)
+        self.assertIn("--max-memory 'plenty' is not a size", bad.stderr)
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0], "-v"])
