@@ -300,7 +300,10 @@ void Simulation::wallForces() {
         if (recording_) record(p.id[i], 0, static_cast<int>(w), contactPoint, c, r.force);
         energy_.wallWork += settings_.timeStep * r.force.dot(wall.velocityAt(contactPoint));
         wall.force -= r.force;
+        // The contact force's moment about the reference point, and the couples (rolling, torsion) that act on
+        // the wall without a force (torqueJ: the wall is body j, with no lever arm).
         wall.torque -= (contactPoint - wall.reference()).cross(r.force);
+        wall.torque += r.torqueJ;
       }
     }
   }
