@@ -42,14 +42,15 @@ add_test(NAME hdf5_layout
                  $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(hdf5_layout PROPERTIES LABELS "cli" TIMEOUT 300)
 
-# `mpirun -np 1 dpmapp case.yaml` works (the executable is an MPI program).
+# `mpirun -np 1 dpmapp case.yaml` works (the executable is an MPI program): judged by mpirun's exit status
+# and by the summary line, both (expect_output.py; PASS_REGULAR_EXPRESSION alone would ignore the status).
 add_test(NAME mpirun_one_rank
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:dpmapp> run
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_output.py "stopped at step 50 .*8000 particles"
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:dpmapp> run
                  ${PROJECT_SOURCE_DIR}/cases/bench_b1.yaml --steps 50 -o ${CMAKE_CURRENT_BINARY_DIR}/mpirun_one_rank
                  --overwrite)
 set_tests_properties(mpirun_one_rank PROPERTIES LABELS "cli" TIMEOUT 120
-                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-                     PASS_REGULAR_EXPRESSION "stopped at step 50 .*8000 particles")
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The fast tier of the validation suite (validation/run_validation.py): analytic and published references.
 # Figures and the summary go to the build folder; `validation/results/` holds the committed copy.
@@ -58,6 +59,15 @@ add_test(NAME validation_fast
                  $<TARGET_FILE:dpmapp> --tier fast --results ${CMAKE_BINARY_DIR}/validation_results
                  --workdir ${CMAKE_BINARY_DIR}/validation_work)
 set_tests_properties(validation_fast PROPERTIES LABELS "validation" TIMEOUT 1200)
+
+# The long tier of the validation suite: the timed speed-accuracy table, Haff's law with 2,000 particles and
+# the hopper discharge (Beverloo). Minutes of runs: label 'long', which `scripts/test.sh` (ctest -LE long)
+# and CI leave out; run it with `ctest --test-dir build -L long`.
+add_test(NAME validation_long
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/validation/run_validation.py
+                 $<TARGET_FILE:dpmapp> --tier long --results ${CMAKE_BINARY_DIR}/validation_results_long
+                 --workdir ${CMAKE_BINARY_DIR}/validation_work_long)
+set_tests_properties(validation_long PROPERTIES LABELS "long" TIMEOUT 3600)
 
 # Checkpoint and restart end to end: restart with a later end time, SIGKILL + resume, SIGTERM, damaged files.
 add_test(NAME restart_end_to_end

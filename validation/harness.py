@@ -107,3 +107,61 @@ def overlap_crossings(times, overlaps):
         if (a <= 0 < b) or (a > 0 >= b):
             out.append(times[k - 1] + (times[k] - times[k - 1]) * (0 - a) / (b - a))
     return out
+
+
+def haff_cooling(ctx, case, label, factors, rel_tol, tolerance_reason):
+    """Runs a periodic granular gas (a case like cases/haff_cooling.yaml: one random_box of equal spheres in a
+    fully periodic cube, one linear spring-dashpot law given by restitution) and compares its granular
+    temperature with Haff's law at t = factor * tau for each factor (validation/REFERENCES.md 3):
+        T(t) = T0 / (1 + t/tau)^2,  tau = 6 / ((1 - e^2) w0),  w0 = 24 nu g0 sqrt(T0/m) / (sqrt(pi) d),
+        g0 = (1 - nu/2) / (1 - nu)^3 (Carnahan & Starling 1969),
+    Haff (1983), J. Fluid Mech. 134, 401; the prefactor as in Brilliantov & Poeschel (2004), Kinetic Theory of
+    Granular Gases, ch. 7. Everything is predicted from the case's *input*: e from the contact law, d, the
+    density, the count and the box; only T0 is read from the run (the random initial velocities).
+    Returns (t, T/T0, tau) for a figure."""
+    insertion = case["particles"][0]
+    law = case["contact_laws"][0]["normal"]
+    e = float(law["restitution"])
+    d = 2 * parse_length(insertion["radius"])
+    n = int(insertion["count"])
+    density = float(case["species"][0]["density"])
+    lo, hi = case["simulation"]["domain"]["min"], case["simulation"]["domain"]["max"]
+    volume = math.prod(parse_length(b) - parse_length(a) for a, b in zip(lo, hi))
+    m = density * math.pi / 6 * d ** 3
+    nu = n * math.pi / 6 * d ** 3 / volume
+    g0 = (1 - nu / 2) / (1 - nu) ** 3
+    series = read_csv(ctx.case(case, label) / "energy.csv")
+    t = series["time"]
+    temperature = [2 * k / (3 * n) for k in series["translational_energy"]]  # T = (m/3) <v'^2>
+    t0 = temperature[0]
+    w0 = 24 * nu * g0 * math.sqrt(t0 / m) / (math.sqrt(math.pi) * d)
+    tau = 6 / ((1 - e ** 2) * w0)
+    tc = float(law["contact_duration"])
+    print(f"    N = {n}, nu = {nu:.4f}, g0 = {g0:.4f}, w0 = {w0:.1f} 1/s, w0 t_c = {w0 * tc:.4f}, e = {e} (input), "
+          f"tau = {tau * 1e3:.2f} ms, run to {t[-1] / tau:.2f} tau")
+    if t[-1] < max(factors) * tau * 0.999:
+        raise RuntimeError(f"the run ends at {t[-1] / tau:.3f} tau, before the last comparison at {max(factors)} tau")
+    for factor in factors:
+        k = min(range(len(t)), key=lambda i: abs(t[i] - factor * tau))
+        ctx.expect(f"N = {n}, e = {e}: T/T0 at t = {factor} tau", temperature[k] / t0, 1 / (1 + t[k] / tau) ** 2,
+                   rel_tol=rel_tol, source=f"Haff 1983, Carnahan-Starling g0, input e ({tolerance_reason})")
+    return t, [x / t0 for x in temperature], tau
+
+
+def parse_length(value):
+    """A length from a case: a number (m) or a string with 'mm' or 'm'."""
+    if isinstance(value, (int, float)):
+        return float(value)
+    number, unit = value.split()
+    return float(number) * {"mm": 1e-3, "m": 1.0}[unit]
+
+
+def plot_haff(ctx, t, ratio, tau):
+    axes = ctx.new_figure()
+    ax = axes[0][0]
+    ax.plot([x / tau for x in t], ratio, label="dpmapp")
+    ax.plot([x / tau for x in t], [1 / (1 + x / tau) ** 2 for x in t], "k--", label="Haff's law (input e)")
+    ax.set_xlabel("t / tau")
+    ax.set_ylabel("T / T0")
+    ax.set_yscale("log")
+    ax.legend()
