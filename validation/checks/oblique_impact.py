@@ -33,12 +33,18 @@ def run(ctx):
             "outputs": [{"type": "particle_trace", "every_steps": 10}],
         }
         tr = harness.split_by_id(harness.read_csv(ctx.case(case, f"theta_{theta}") / "trace.csv"))[0]
-        en = tr["vx"][-1] / vn  # measured normal restitution, used in the prediction
+        # The prediction uses the input restitution E, not the measured one: a wrong normal restitution must show
+        # here too. Tsuji's fitted damping gives |e_out - e_in| < 5e-4 (hertz_chung_ooi) and 6.4e-4 here (a wall,
+        # m* = m); that moves v_t' by mu * 6.4e-4 * v_n < 2.5e-4 m/s (0.01%): far inside the tolerances below.
+        # The normal restitution itself is held to 2e-3, three times that residual.
+        en = tr["vx"][-1] / vn
+        ctx.expect(f"theta {theta} deg: normal restitution", en, E, abs_tol=2e-3,
+                   source="input e (Tsuji 1992 damping)")
         vt_after, w_after = tr["vy"][-1], abs(tr["wz"][-1])
         measured_vt.append(vt_after / V)
         measured_w.append(w_after * R / V)
-        predicted_vt.append((vt - MU * (1 + en) * vn) / V)
-        predicted_w.append(2.5 * MU * (1 + en) * vn / V)
+        predicted_vt.append((vt - MU * (1 + E) * vn) / V)
+        predicted_w.append(2.5 * MU * (1 + E) * vn / V)
         # Mindlin's stick phase at the start of contact is short above the transition; 1% on the tangential
         # velocity and 2% on the spin bound it (a wrong torque sign or lever arm is off by far more).
         ctx.expect(f"theta {theta} deg: tangential velocity after [m/s]", vt_after, predicted_vt[-1] * V, rel_tol=0.01,
