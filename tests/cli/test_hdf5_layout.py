@@ -6,6 +6,8 @@ A small packing settles in a box under gravity; `dpmapp run` writes the HDF5 fil
 at the same moments and the final_state record. Then:
 - every group, dataset and attribute of the layout is there, with its unit, dtype and shape;
 - particle ids are unique; positions equal the trace's, and the last snapshot matches final_state.json;
+- velocity, spin, force, torque and radius equal the trace's; species, radius bounds, mass and the initial
+  state (no contact: force m g, no spin or torque, the random velocities without their mean) follow the case;
 - every particle's total force is gravity plus the contact forces on it (and minus those it exerts);
 - at rest, the walls' normal forces on the packing carry its weight (within 1%).
 
@@ -37,9 +39,9 @@ CASE = """simulation:
   gravity: [0, 0, -9.81]
   domain: {min: [0, 0, 0], max: [5 mm, 5 mm, 14 mm]}
   seed: 3
-species:
-  - {name: glass, density: 2500}
+species:  # glass second: its index (1) is not the value an unset or zeroed species column would show
   - {name: smooth, density: 2500}
+  - {name: glass, density: 2500}
 contact_laws:
   - species: [glass, glass]
     normal: {type: linear_spring_dashpot, restitution: 0.2, contact_duration: 5e-4 s}
@@ -178,6 +180,46 @@ class Hdf5Layout(unittest.TestCase):
         np.testing.assert_array_equal(x.min(axis=0), final["bounding_box"]["min"])
         np.testing.assert_array_equal(x.max(axis=0), final["bounding_box"]["max"])
 
+    def test_values_match_the_trace_and_the_case(self):
+        """Velocity, spin, force, torque and radius against the particle trace (another writer, CSV with 17
+        significant digits: equal to the bit), and species, radius, mass and the initial state against the case."""
+        columns = {"velocity": ("vx", "vy", "vz"), "angular_velocity": ("wx", "wy", "wz"), "force": ("fx", "fy", "fz"),
+                   "torque": ("tx", "ty", "tz"), "radius": ("radius",)}
+        trace = {}
+        with open(self.out / "trace.csv") as f:
+            for row in csv.DictReader(f):
+                trace[(int(row["step"]), int(row["id"]))] = {name: [float(row[c]) for c in cols]
+                                                             for name, cols in columns.items()}
+        glass = 1  # the index of 'glass' in the case's species list (docs/output-layout.md)
+        for s in self.snapshots:
+            step = int(s.attrs["step"])
+            values = {name: s[name][:] for name in columns}
+            for k, i in enumerate(s["id"][:]):
+                row = trace[(step, int(i))]
+                for name in columns:
+                    got = np.atleast_1d(values[name][k]).tolist()
+                    self.assertEqual(got, row[name], f"{name} of particle {i} at step {step}")
+            np.testing.assert_array_equal(s["species"][:], glass)
+            r = s["radius"][:]
+            self.assertTrue(((r >= 0.4e-3) & (r <= 0.5e-3)).all(), "radius outside the case's uniform 0.4-0.5 mm")
+            np.testing.assert_allclose(s["mass"][:], 2500 * 4 / 3 * np.pi * r ** 3, rtol=1e-12)
+        # The initial state from the case alone: the lattice spacing (1.05 mm) exceeds every diameter, so at t = 0
+        # nothing touches: force = m g, torque and spin zero; random_velocity 0.05 m/s per component, then the
+        # mean removed (so each component within 2 x 0.05 m/s, and the mean zero to rounding).
+        first = self.snapshots[0]
+        self.assertEqual(int(first.attrs["step"]), 0)
+        self.assertEqual(first["contacts/first"].shape[0], 0)
+        np.testing.assert_allclose(first["force"][:], first["mass"][:][:, None] * GRAVITY, rtol=1e-12, atol=0)
+        np.testing.assert_array_equal(first["torque"][:], 0.0)
+        np.testing.assert_array_equal(first["angular_velocity"][:], 0.0)
+        v = first["velocity"][:]
+        self.assertLessEqual(np.abs(v).max(), 0.1)
+        self.assertGreater(np.abs(v).max(), 0.01, "the case's random velocities must be there")
+        np.testing.assert_allclose(v.mean(axis=0), 0.0, atol=1e-15)
+        # Spin and torque later on: the frictional floor turns the beads (else the comparisons above are with 0).
+        self.assertGreater(np.abs(self.snapshots[2]["angular_velocity"][:]).max(), 1e-3)
+        self.assertGreater(np.abs(self.snapshots[2]["torque"][:]).max(), 0.0)
+
     def test_particle_forces_are_gravity_plus_their_contact_forces(self):
         for s in self.snapshots:
             ids = s["id"][:]
@@ -225,8 +267,9 @@ class Hdf5Layout(unittest.TestCase):
             except (OSError, KeyError):
                 watcher = None  # not there yet, or caught in the middle of a write: try again
             time.sleep(0.001)
-        if watcher is None:
-            self.skipTest("the run ended before the file could be opened")  # not a failure of dpmapp
+        # The run takes seconds and the file exists from step 0: never opening it is a failure of the test (it
+        # used to be skipped, which hid it).
+        self.assertIsNotNone(watcher, "the run ended before the file could be opened")
         _, err = proc.communicate(timeout=60)
         watcher.close()
         self.assertEqual(proc.returncode, 0, err)

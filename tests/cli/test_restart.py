@@ -99,12 +99,17 @@ class Restart(unittest.TestCase):
         deadline = time.time() + 120
         while not checkpoints(folder) and proc.poll() is None and time.time() < deadline:
             time.sleep(0.002)
-        time.sleep(rng.uniform(0, 0.15))
+        time.sleep(rng.uniform(0, 0.15))  # the run takes about 2 s, its first checkpoint (step 1000) ~0.4 s
+        # The test tests a kill only if the kill lands in the middle of the run: the process must still be
+        # running when it is sent, be ended by it (-SIGKILL, not exit status 0), and have left its newest
+        # checkpoint before the end step. (A run that ended first used to pass here without testing anything.)
+        self.assertIsNone(proc.poll(), f"the run ended before the kill (seed {seed})")
         proc.send_signal(signal.SIGKILL)
-        proc.wait()
+        self.assertEqual(proc.wait(), -signal.SIGKILL, f"the run was not ended by the kill (seed {seed})")
         left = checkpoints(folder)
         self.assertTrue(left, f"no checkpoint before the kill (seed {seed})")
         killed_at = digest(left[-1])[0]
+        self.assertLess(killed_at, END_STEP, f"the newest checkpoint is the end's: the kill came too late (seed {seed})")
         r = dpmapp("resume", folder)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(digest(checkpoints(folder)[-1]), self.final,
@@ -119,10 +124,11 @@ class Restart(unittest.TestCase):
                                 stderr=subprocess.PIPE, text=True)
         while not (folder / "particles.pvd").exists() and proc.poll() is None:
             time.sleep(0.002)
+        # The signal comes at the first snapshot (step 0) of a 2 s run: a run that ended first is a failure of
+        # the test, reported as one (it used to be skipped, which hid it).
+        self.assertIsNone(proc.poll(), "the run ended before the signal was sent")
         proc.send_signal(signal.SIGTERM)
         out, err = proc.communicate(timeout=120)
-        if proc.returncode == 0:
-            self.skipTest("the run ended before the signal arrived")  # not a failure of dpmapp
         self.assertEqual(proc.returncode, 128 + signal.SIGTERM, err)
         self.assertIn("dpmapp resume", err)
         step = digest(checkpoints(folder)[-1])[0]
@@ -363,10 +369,11 @@ class StepsThenResume(unittest.TestCase):
                                 stderr=subprocess.DEVNULL)
         while not (folder / "particles.pvd").exists() and proc.poll() is None:
             time.sleep(0.002)
+        self.assertIsNone(proc.poll(), "the run ended before the signal was sent")  # a failure, never a skip
         proc.send_signal(signal.SIGTERM)
-        if proc.wait(timeout=120) == 0:
-            self.skipTest("the run ended before the signal arrived")
+        self.assertEqual(proc.wait(timeout=120), 128 + signal.SIGTERM, "the signal must stop the run")
         step = digest(checkpoints(folder)[-1])[0]
+        self.assertLess(step, END_STEP)
         self.assertEqual(dpmapp("resume", folder).returncode, 0)
         self.assertSameFolder(folder, [("start", 0, step, "signal"), ("restart", step, END_STEP, "end")])
 
