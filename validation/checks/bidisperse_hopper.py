@@ -1,6 +1,8 @@
 """Bidisperse particles (size ratio 1:20) poured through a conical hopper (STL mesh wall): the hierarchical
 grid at work. Checks that the flow runs and conserves particles (inserted = present + removed), and reports
-the cost per particle-step against the monodisperse pour and against linked cells (timed: long tier)."""
+the cost per particle-step against the monodisperse pour and against linked cells (timed: long tier). It is a
+check of the neighbour search and the bookkeeping, not of the flow: the discharge rate against Beverloo's law
+is hopper_discharge (a monodisperse silo, three orifice sizes; a 1:20 mixture has no Beverloo reference)."""
 import harness
 
 TIER = "long"
