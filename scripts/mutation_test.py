@@ -427,6 +427,8 @@ def main():
         p.add_argument("--timeout-factor", type=float, default=4.0,
                        help="a stage's limit is this many times its baseline time (at least 30 s)")
         p.add_argument("--rebaseline", action="store_true")
+        p.add_argument("--max-minutes", type=float, default=None,
+                       help="start no further mutant after this many minutes (resume later with --skip)")
     args = parser.parse_args()
     log = args.log or args.build / "mutation-log.jsonl"
 
@@ -452,8 +454,12 @@ def main():
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     b = runner.baseline(args.rebaseline)
     log.parent.mkdir(parents=True, exist_ok=True)
+    started = time.monotonic()
     try:
         for k, m in enumerate(mutants, 1):
+            if args.max_minutes is not None and time.monotonic() - started > 60 * args.max_minutes:
+                print(f"--max-minutes reached after {k - 1} mutants: resume with --skip {args.skip + k - 1}")
+                break
             r = runner.run_one(m, b, restorer)
             r["campaign"] = campaign
             with log.open("a") as out:
