@@ -381,7 +381,10 @@ class Runner:
 
 
 def git_head():
-    return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+    """The committed trees the suite's timing depends on (not scripts/ or docs/, whose commits keep it)."""
+    trees = [f"HEAD:{d}" for d in ("library", "app", "tests", "validation", "cases")]
+    return subprocess.run(["git", "-C", str(ROOT), "rev-parse", *trees], capture_output=True,
+                          text=True).stdout.split()
 
 
 def summarise(log: Path, campaign: str | None):
