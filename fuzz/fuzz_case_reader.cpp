@@ -3,8 +3,9 @@
 // Input: one format byte, then the case text. The format byte's lowest bit chooses the reader: 1 = YAML,
 // 0 = XML ('y' = 0x79 and 'x' = 0x78 are what scripts/fuzz.sh puts before the seed files).
 // The text goes through loadCaseText, the code path loadCase takes after reading the file: the YAML or XML
-// reader, the root check and validation against the case spec. buildRun is not called: building the scene
-// may legitimately allocate whatever particle count a valid case asks for.
+// reader, the root check and validation against the case spec. buildRun is not called here: building the
+// scene may legitimately allocate whatever particle count a valid case asks for (fuzz_case_run builds and
+// steps accepted cases, under a memory limit).
 //
 // A CaseError (a case the user gets messages for) is the expected outcome of almost every input. Anything
 // else is a bug: a crash, a sanitizer report, any other exception (it escapes and aborts), a hang or
