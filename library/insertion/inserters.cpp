@@ -17,6 +17,9 @@
 namespace dpm {
 namespace {
 
+// Random trials per particle: more only makes a placement that cannot succeed take hours (check must answer).
+constexpr double kMostAttempts = 1e6;
+
 void commonKeys(Spec& s) {
   s.references("species", "species", "material(s) of the inserted particles; several make a mixture");
   s.reals("fractions", Dimension::none(), "number fraction of each species (default: equal)")
@@ -427,7 +430,7 @@ void registerInserters(Catalog& catalog) {
     commonKeys(s);
     s.section("region", boxSpec(), "the box the particles are placed in (entirely, except across periodic faces)");
     s.integer("count", "number of particles").in(Range::atLeast(1));
-    s.integer("max_attempts", "random trials per particle before giving up").byDefault("1000").in(Range::atLeast(1));
+    s.integer("max_attempts", "random trials per particle before giving up").byDefault("1000").in(Range::closed(1, kMostAttempts));
     Factory<Inserter>::add(catalog, "insertion", std::move(s), [](const Params& p, BuildContext& c) {
       return std::make_unique<RandomBoxInserter>(p, c);
     });
@@ -442,7 +445,7 @@ void registerInserters(Catalog& catalog) {
         .in(Range::nonNegative());
     s.real("start", Dimension::Time(), "when insertion starts").byDefault("0").in(Range::nonNegative());
     s.real("stop", Dimension::Time(), "when insertion stops (default: the end of the run)").optional().in(Range::positive());
-    s.integer("max_attempts", "random trials per particle and step before waiting for room").byDefault("100").in(Range::atLeast(1));
+    s.integer("max_attempts", "random trials per particle and step before waiting for room").byDefault("100").in(Range::closed(1, kMostAttempts));
     Factory<Inserter>::add(catalog, "insertion", std::move(s), [](const Params& p, BuildContext& c) {
       if (p.has("rate") == p.has("mass_rate"))
         throw CaseError(p.where, "give either 'rate' (particles per second) or 'mass_rate' (kg per second)");

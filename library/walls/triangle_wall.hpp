@@ -1,7 +1,7 @@
 #pragma once
 // A wall made of triangles: a thin shell that particles touch from either side. Contacts are with the
 // closest point of each triangle (face, edge or vertex); a closest point shared by neighbouring triangles
-// counts once. Used by 'mesh' (STL files) and 'polygon' (a fan of triangles).
+// counts once, and an edge or vertex point lying on a nearer triangle not at all. Used by 'mesh' (STL files) and 'polygon' (a fan of triangles).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -50,7 +50,7 @@ class TriangleWall final : public Wall {
  protected:
   void localContacts(const Vec3& x, double range, std::vector<WallContact>& out) const override {
     ++query_;
-    closest_.clear();
+    candidates_.clear();
     forCells(x - Vec3::Constant(range), x + Vec3::Constant(range), [&](long long key) {
       const auto it = grid_.find(key);
       if (it == grid_.end()) return;
@@ -61,13 +61,24 @@ class TriangleWall final : public Wall {
         const double d = (x - q).norm();
         if (d >= range || d == 0) continue;
         bool shared = false;  // the same edge or vertex point, reached through a neighbouring triangle
-        for (std::size_t c = 0; c < closest_.size() && !shared; ++c)
-          shared = (closest_[c] - q).squaredNorm() <= 1e-24 + 1e-18 * d * d;
-        if (shared) continue;
-        closest_.push_back(q);
-        out.push_back({d, (x - q) / d, k});
+        for (std::size_t c = 0; c < candidates_.size() && !shared; ++c)
+          shared = (candidates_[c].point - q).squaredNorm() <= 1e-24 + 1e-18 * d * d;
+        if (!shared) candidates_.push_back({q, d, k});
       }
     });
+    // An edge or vertex point that also lies on a triangle whose own closest point is nearer is not a second
+    // contact: the surface there is that triangle (a sphere over one triangle of a flat plate, near an
+    // internal edge, touches the plate once). Face contacts of different triangles (concave corners) stay.
+    for (const Candidate& c : candidates_) {
+      bool covered = false;
+      for (const Candidate& other : candidates_) {
+        if (covered) break;
+        if (&other == &c || other.distance >= c.distance * (1 - 1e-12)) continue;
+        covered = (closestPointOnTriangle(c.point, triangles_[other.triangle]) - c.point).squaredNorm() <=
+                  1e-24 + 1e-18 * c.distance * c.distance;
+      }
+      if (!covered) out.push_back({c.distance, (x - c.point) / c.distance, c.triangle});
+    }
   }
 
  private:
@@ -86,7 +97,12 @@ class TriangleWall final : public Wall {
   // Scratch space of the queries (the engine queries walls from one thread).
   mutable std::vector<std::uint32_t> stamp_;
   mutable std::uint32_t query_ = 0;
-  mutable std::vector<Vec3> closest_;
+  struct Candidate {
+    Vec3 point;
+    double distance;
+    std::uint32_t triangle;
+  };
+  mutable std::vector<Candidate> candidates_;
 };
 
 }  // namespace dpm

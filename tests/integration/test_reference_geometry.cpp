@@ -271,14 +271,11 @@ TEST(ReferenceMesh, BinaryStlBoxWithScaleMatchesTheExactBox) {
   EXPECT_TRUE(contactsOf(box, Vec3(0.12, 0.17, 0.08), 0.015).empty());  // 0.035 beyond the corner
 }
 
-// FINDING (issue 11, not fixed here): a face split into triangles is not one face to TriangleWall. A point 0.01
-// inside the face y = hi projects into one triangle, and the other triangle of that face reports its closest point
-// on the shared diagonal (0.0074 away in plan, 0.0124 in all) as a second contact: a sphere of radius 0.0124 or
-// more there is pushed twice by one plane. Only coinciding closest points are merged; a closest point on an edge
-// that lies on a neighbouring triangle whose own closest point is nearer is no contact (the distance keeps falling
-// into the neighbour) and should be dropped. Disabled until TriangleWall does that; run with
-// --gtest_also_run_disabled_tests.
-TEST(ReferenceMesh, DISABLED_PointNearADiagonalTouchesTheFaceOnce) {
+// Found by this test (issue 11), fixed in TriangleWall: a face split into triangles must act as one face. A point
+// 0.01 inside the face y = hi projects into one triangle, and the other triangle of that face has its closest point
+// on the shared diagonal (0.0074 away in plan, 0.0124 in all): that point lies on the nearer triangle, so it is no
+// second contact (a sphere of radius 0.0124 or more there was pushed twice by one plane).
+TEST(ReferenceMesh, PointNearADiagonalTouchesTheFaceOnce) {
   RunPlan plan = scene("ref_box_diagonal", kBoxWall, "", "{type: particle, species: s, radius: 0.01, position: [0.9, 0.9, 0.9]}",
                        "{normal: {type: linear_spring_dashpot, stiffness: 100}}", {{"box.stl", binaryStl(boxInMillimetres())}});
   const Wall& box = *plan.simulation->walls()[0];
@@ -327,10 +324,9 @@ TEST(ReferenceMesh, MovingBoxContactsFollowTheAnalyticMotion) {
 // extra contact exists whenever the centre is within sqrt(2 R overlap) = 0.22 mm of an edge in plan view, which
 // the sphere crosses in about 60 steps at every edge: a tolerance of 1e-3 m g catches any such double count
 // while leaving three orders of magnitude to the round-off.
-// FINDING (the same as above, disabled for the same reason): measured, the normal force reaches 2.8 m g
-// (0.0146 N against m g = 0.0051 N) near the grid line x = 0.02, and 1716 of 20000 steps have two or more
-// contacts with the flat plate.
-TEST(ReferenceMesh, DISABLED_SphereSlidingAcrossTriangleEdgesKeepsItsWeightAsNormalForce) {
+// Before the fix in TriangleWall the normal force reached 2.8 m g (0.0146 N against m g = 0.0051 N) near the grid
+// line x = 0.02, and 1716 of 20000 steps had two or more contacts with the flat plate.
+TEST(ReferenceMesh, SphereSlidingAcrossTriangleEdgesKeepsItsWeightAsNormalForce) {
   std::vector<Tri> plate;
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 5; ++j) {
