@@ -21,4 +21,11 @@ inline RunPlan planFromYaml(const std::string& name, const std::string& yaml, co
   return buildRun(loadCase(file.string()), limits);
 }
 
+// The contacts a wall reports for a sphere centre x within `range` (world frame).
+inline std::vector<WallContact> contactsOf(const Wall& wall, const Vec3& x, double range) {
+  std::vector<WallContact> out;
+  wall.contacts(x, range, out);
+  return out;
+}
+
 }  // namespace dpm::test

@@ -15,14 +15,9 @@
 #include "walls/triangle_wall.hpp"
 
 using namespace dpm;
+using test::contactsOf;
 
 namespace {
-
-std::vector<WallContact> contactsOf(const Wall& wall, const Vec3& x, double range) {
-  std::vector<WallContact> out;
-  wall.contacts(x, range, out);
-  return out;
-}
 
 // A case with one small particle far from everything, the given walls and contact law; `files` are written
 // next to the case file (meshes), `settings` go into 'simulation'.

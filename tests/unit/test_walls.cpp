@@ -8,14 +8,9 @@
 #include "walls/plane_wall.hpp"
 
 using namespace dpm;
+using test::contactsOf;
 
 namespace {
-std::vector<WallContact> contactsOf(const Wall& wall, const Vec3& x, double range) {
-  std::vector<WallContact> out;
-  wall.contacts(x, range, out);
-  return out;
-}
-
 WallMotion spinning(const std::string& wz) {
   std::string error;
   return {TimeVector(), TimeVector({TimeFunction(0.0), TimeFunction(0.0), *TimeFunction::parse(wz, &error)})};
