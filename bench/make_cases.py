@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Writes bench/cases/*.yaml from the specification in ../shared/bench/BENCH.md (run once; the cases are
+"""Writes bench/cases/*.yaml from the specification in bench/BENCH.md (run once; the cases are
 committed). Kept so that the derived numbers (box sides, particle counts) can be checked and regenerated."""
 import math
 import pathlib
 
 HERE = pathlib.Path(__file__).resolve().parent
-HEADER = """# Benchmark {name} of ../shared/bench/BENCH.md, physics exactly as specified there (common material:
+HEADER = """# Benchmark {name} of bench/BENCH.md, physics exactly as specified there (common material:
 # monodisperse d = 1 mm, rho = 2500 kg/m^3, kn = 2500 N/m, gn = 5.73e-3 kg/s, kt = 2/7 kn, no tangential
 # dashpot, mu = 0.5, no rolling/torsion/cohesion, dt = 1e-6 s, 10,000 steps, no output during the timed steps).
 # {what}

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs the benchmark cases of ../shared/bench/BENCH.md (bench/cases/) and prints, per case: particles,
+"""Runs the benchmark cases of bench/BENCH.md (bench/cases/) and prints, per case: particles,
 steps, wall time of the stepping, particle-steps per second, peak memory and the run's bytes per particle,
 and the kinetic energy at the first and the last step. Each case is run --repeat times and the minimum wall
 time is reported (the machine is shared). Every result is appended to bench/results.log with the date and the

@@ -1,4 +1,4 @@
-# Benchmark B1 "cooling gas" of ../shared/bench/BENCH.md, n = 20 (8,000 particles), physics exactly as
+# Benchmark B1 "cooling gas" of bench/BENCH.md, n = 20 (8,000 particles), physics exactly as
 # specified there: monodisperse d = 1 mm, rho = 2500 kg/m^3, kn = 2500 N/m, gn = 5.73e-3 kg/s,
 # kt = 2/7 kn, mu = 0.5, dt = 1e-6 s, simple cubic lattice a = 1.094 d in a fully periodic cube of side
 # n*a, velocity components uniform in [-0.1, 0.1] m/s with zero mean, no gravity, 10,000 steps.

@@ -1,4 +1,4 @@
-# Benchmark B1 "cooling gas", n = 40 (64,000 particles) of ../shared/bench/BENCH.md, physics exactly as specified there (common material:
+# Benchmark B1 "cooling gas", n = 40 (64,000 particles) of bench/BENCH.md, physics exactly as specified there (common material:
 # monodisperse d = 1 mm, rho = 2500 kg/m^3, kn = 2500 N/m, gn = 5.73e-3 kg/s, kt = 2/7 kn, no tangential
 # dashpot, mu = 0.5, no rolling/torsion/cohesion, dt = 1e-6 s, 10,000 steps, no output during the timed steps).
 # Simple cubic lattice, spacing a = 1.094 d (solid fraction 0.40), fully periodic cube of side n a; velocity

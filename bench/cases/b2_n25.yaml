@@ -1,4 +1,4 @@
-# Benchmark B2 "dense gas", n = 25 (62,500 particles) of ../shared/bench/BENCH.md, physics exactly as specified there (common material:
+# Benchmark B2 "dense gas", n = 25 (62,500 particles) of bench/BENCH.md, physics exactly as specified there (common material:
 # monodisperse d = 1 mm, rho = 2500 kg/m^3, kn = 2500 N/m, gn = 5.73e-3 kg/s, kt = 2/7 kn, no tangential
 # dashpot, mu = 0.5, no rolling/torsion/cohesion, dt = 1e-6 s, 10,000 steps, no output during the timed steps).
 # FCC lattice, nearest-neighbour distance 1.02 d (solid fraction 0.70), 4 n^3 particles, fully periodic cube of

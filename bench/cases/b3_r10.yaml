@@ -1,4 +1,4 @@
-# Benchmark B3 "polydisperse gas", size ratio r = 10 of ../shared/bench/BENCH.md, physics exactly as specified there (common material:
+# Benchmark B3 "polydisperse gas", size ratio r = 10 of bench/BENCH.md, physics exactly as specified there (common material:
 # monodisperse d = 1 mm, rho = 2500 kg/m^3, kn = 2500 N/m, gn = 5.73e-3 kg/s, kt = 2/7 kn, no tangential
 # dashpot, mu = 0.5, no rolling/torsion/cohesion, dt = 1e-6 s, 10,000 steps, no output during the timed steps).
 # 8,000 spheres of d = 1 mm and round(8000/r^3) = 8 of d = 10 mm, same material; total solid fraction 0.30 in a

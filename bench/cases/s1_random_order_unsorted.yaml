@@ -1,4 +1,4 @@
-# Benchmark S1 (sorting study, not in BENCH.md): 512,000 spheres in random storage order of ../shared/bench/BENCH.md, physics exactly as specified there (common material:
+# Benchmark S1 (sorting study, not in BENCH.md): 512,000 spheres in random storage order of bench/BENCH.md, physics exactly as specified there (common material:
 # monodisperse d = 1 mm, rho = 2500 kg/m^3, kn = 2500 N/m, gn = 5.73e-3 kg/s, kt = 2/7 kn, no tangential
 # dashpot, mu = 0.5, no rolling/torsion/cohesion, dt = 1e-6 s, 10,000 steps, no output during the timed steps).
 # 512,000 spheres of d = 1 mm at random positions (random storage order), solid fraction 0.20 in a fully periodic

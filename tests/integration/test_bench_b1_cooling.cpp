@@ -1,4 +1,4 @@
-// Benchmark B1 (../shared/bench/BENCH.md) as a physics cross-check: after 10,000 steps the kinetic
+// Benchmark B1 (bench/BENCH.md) as a physics cross-check: after 10,000 steps the kinetic
 // energy ratio is 0.171 for both MercuryDPM and LIGGGHTS, "within a few percent whatever its random seed".
 // The figure is the translational kinetic energy (rotation starts at zero and ends with about 44% of the
 // translational energy, so the total-energy ratio is about 0.30; only the translational ratio matches both codes).
