@@ -116,12 +116,11 @@ bool insideDomain(const Vec3& x, const Box& domain) {
   return ((x.array() >= domain.min.array() - tolerance) && (x.array() <= domain.max.array() + tolerance)).all();
 }
 
-std::string describeBox(const Box& b) {
-  std::ostringstream s;
-  s << "[" << formatNumber(b.min.x()) << ", " << formatNumber(b.min.y()) << ", " << formatNumber(b.min.z()) << "] to ["
-    << formatNumber(b.max.x()) << ", " << formatNumber(b.max.y()) << ", " << formatNumber(b.max.z()) << "] m";
-  return s.str();
+std::string describePoint(const Vec3& x) {
+  return "[" + formatNumber(x.x()) + ", " + formatNumber(x.y()) + ", " + formatNumber(x.z()) + "]";
 }
+
+std::string describeBox(const Box& b) { return describePoint(b.min) + " to " + describePoint(b.max) + " m"; }
 
 Box requireRegionInDomain(const Params& p, const BuildContext& context) {
   const Box region = readBox(p, "region");
@@ -139,9 +138,8 @@ class SingleParticle final : public Inserter {
       : species_(context.speciesIndex(p, "species")), position_(p.vector("position")), velocity_(p.vector("velocity")),
         angularVelocity_(p.vector("angular_velocity")), radius_(p.real("radius")), where_(p.whereOf("position")) {
     if (!insideDomain(position_, context.domain))
-      throw CaseError(where_, "the particle's centre [" + formatNumber(position_.x()) + ", " +
-                                  formatNumber(position_.y()) + ", " + formatNumber(position_.z()) +
-                                  "] m lies outside the domain " + describeBox(context.domain) +
+      throw CaseError(where_, "the particle's centre " + describePoint(position_) + " m lies outside the domain " +
+                                  describeBox(context.domain) +
                                   "; move it or enlarge 'simulation.domain'");
   }
   PlannedParticles planned() const override { return {1, where_, "one particle"}; }

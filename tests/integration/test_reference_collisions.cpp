@@ -110,6 +110,16 @@ void report(const char* name, double measured, double expected) {
   std::printf("[reference] %s: %.6g (expected %.6g, relative error %.2e)\n", name, measured, expected,
               measured / expected - 1);
 }
+// Duration, peak overlap and peak force against Johnson's closed forms, at dt = t_c/200 (F ~ d^(3/2): its
+// tolerance is 3/2 of the overlap's).
+void expectHertz(const std::string& label, const Collision& c, const Hertz& h) {
+  report((label + " t_c").c_str(), c.duration, h.duration);
+  report((label + " d_max").c_str(), c.peakOverlap, h.overlap);
+  report((label + " F_max").c_str(), c.peakForce, h.force);
+  EXPECT_NEAR(c.duration / h.duration, 1, 2e-3) << label;
+  EXPECT_NEAR(c.peakOverlap / h.overlap, 1, 1e-3) << label;
+  EXPECT_NEAR(c.peakForce / h.force, 1, 1.5e-3) << label;
+}
 }  // namespace
 
 TEST(ReferenceCollisions, HertzUnequalSpheresMatchJohnsonsClosedForms) {
@@ -119,12 +129,7 @@ TEST(ReferenceCollisions, HertzUnequalSpheresMatchJohnsonsClosedForms) {
   const double dt = h.duration / 200;
   RunPlan plan = test::planFromYaml("hertz_unequal", pairCase("{type: hertz, restitution: 1}", dt, v1, v2));
   const Collision c = collide(*plan.simulation, false);
-  report("hertz pair t_c", c.duration, h.duration);
-  report("hertz pair d_max", c.peakOverlap, h.overlap);
-  report("hertz pair F_max", c.peakForce, h.force);
-  EXPECT_NEAR(c.duration / h.duration, 1, 2e-3);
-  EXPECT_NEAR(c.peakOverlap / h.overlap, 1, 1e-3);
-  EXPECT_NEAR(c.peakForce / h.force, 1, 1.5e-3);  // F ~ d^(3/2)
+  expectHertz("hertz pair", c, h);  // F ~ d^(3/2)
   // Elastic (e = 1): the small sphere's velocity after, from momentum and restitution on the relative velocity.
   const double p = kM1 * v1 - kM2 * v2, after1 = (p - kM2 * v) / (kM1 + kM2);
   report("hertz pair v1'", c.v1.x(), after1);
@@ -138,12 +143,7 @@ TEST(ReferenceCollisions, HertzSphereAgainstARigidWallHasTheInfiniteMassLimit) {
   const Hertz h = hertz(mass, kR1, modulusStar, v);  // m* = m, R* = R
   RunPlan plan = test::planFromYaml("hertz_wall", wallCase("{type: hertz, restitution: 1}", h.duration / 200, v));
   const Collision c = collide(*plan.simulation, true);
-  report("hertz wall t_c", c.duration, h.duration);
-  report("hertz wall d_max", c.peakOverlap, h.overlap);
-  report("hertz wall F_max", c.peakForce, h.force);
-  EXPECT_NEAR(c.duration / h.duration, 1, 2e-3);
-  EXPECT_NEAR(c.peakOverlap / h.overlap, 1, 1e-3);
-  EXPECT_NEAR(c.peakForce / h.force, 1, 1.5e-3);
+  expectHertz("hertz wall", c, h);
   EXPECT_NEAR(c.v1.z() / v, 1, 1e-3);  // rebounds at the impact speed
 }
 
