@@ -44,9 +44,18 @@ set_tests_properties(hdf5_layout PROPERTIES LABELS "cli" TIMEOUT 300)
 
 # `mpirun -np 1 dpmapp case.yaml` works (the executable is an MPI program): judged by mpirun's exit status
 # and by the summary line, both (expect_output.py; PASS_REGULAR_EXPRESSION alone would ignore the status).
+# Under AddressSanitizer, Open MPI's unloaded components hide their one-off leaks from the suppressions:
+# the ranks get a preloaded dlclose that keeps them mapped (sanitizer/keep_plugins_loaded.c, lsan.supp).
+set(DPM_MPIEXEC_SANITIZER_ENV)
+if(CMAKE_CXX_FLAGS MATCHES "fsanitize=[^ ]*address")
+  add_library(keep_plugins_loaded SHARED sanitizer/keep_plugins_loaded.c)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE DPM_LIBASAN
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(DPM_MPIEXEC_SANITIZER_ENV -x "LD_PRELOAD=${DPM_LIBASAN}:$<TARGET_FILE:keep_plugins_loaded>")
+endif()
 add_test(NAME mpirun_one_rank
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_output.py "stopped at step 50 .*8000 particles"
-                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 $<TARGET_FILE:dpmapp> run
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${DPM_MPIEXEC_SANITIZER_ENV} $<TARGET_FILE:dpmapp> run
                  ${PROJECT_SOURCE_DIR}/cases/bench_b1.yaml --steps 50 -o ${CMAKE_CURRENT_BINARY_DIR}/mpirun_one_rank
                  --overwrite)
 set_tests_properties(mpirun_one_rank PROPERTIES LABELS "cli" TIMEOUT 120
