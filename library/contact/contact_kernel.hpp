@@ -7,6 +7,7 @@
 // Returns the force on i (j gets minus it) and the torques on i and j.
 #include <cmath>
 
+#include "contact/contact_energy.hpp"
 #include "contact/pair_law.hpp"
 #include "core/vec.hpp"
 
@@ -100,11 +101,26 @@ inline Vec3 springSlider(Vec3& spring, const Vec3& velocity, double k, double g,
   }
   return f;
 }
+
+// The audit of one spring-dashpot-slider (contact_energy.hpp). The force it leaves, -k s - g v (s the spring
+// after the step, capped or not), does work (k s.v + g v^2) dt on the relative motion v dt; what of it the
+// spring does not store is lost: lost = work - (stored - carried). Sliding, that is the Coulomb |F| |v| dt
+// exactly; sticking, the explicit spring update's (k/2) v^2 dt^2. `before` is the spring going into the step
+// (in the current tangent plane), `springDotVelocity` = s.v after the step.
+inline void tallySpring(SpringTally& s, double weight, double k, double g, double squaredBefore, double squaredAfter,
+                        double springDotVelocity, double squaredSpeed, double dt) {
+  const double carried = 0.5 * k * squaredBefore, stored = 0.5 * k * squaredAfter;
+  s.carried += weight * carried;
+  s.lost += weight * ((k * springDotVelocity + g * squaredSpeed) * dt - (stored - carried));
+  s.stored += weight * stored;
+}
 }  // namespace detail
 
-template <class Slots = AnySlots>
+// `audit` (contact_energy.hpp) tallies what the contact stores and dissipates; with NoAudit that code is not compiled.
+template <class Slots = AnySlots, class Audit = NoAudit>
 // Always inlined: out of line, the general pair loop passed the geometry and result through memory (+10% on B1).
-[[gnu::always_inline]] inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c, ContactState& state, double dt) {
+[[gnu::always_inline]] inline ContactResult computeContact(const PairLaw& law, const ContactGeometry& c, ContactState& state,
+                                                           double dt, Audit audit = {}) {
   const Vec3& n = c.normal;
   const double overlapRate = c.relativeVelocity.dot(n);
   double fn = 0;        // elastic + dissipative normal force (positive = repulsive)
@@ -114,12 +130,22 @@ template <class Slots = AnySlots>
       const double k = law.perReducedMass ? law.normalStiffness * c.reducedMass : law.normalStiffness;
       const double g = law.perReducedMass ? law.normalDamping * c.reducedMass : law.normalDamping;
       fn = k * c.overlap + g * overlapRate;
+      if constexpr (Audit::kOn) {
+        audit.tally->normalStored += audit.weight * 0.5 * k * c.overlap * c.overlap;
+        audit.tally->normalLost += audit.weight * g * overlapRate * overlapRate * dt;
+      }
     } else {
       const double root = std::sqrt(c.reducedRadius * c.overlap);
       const double kn = 2 * law.effectiveModulus * root;  // dF/d(overlap)
       // Tsuji's fit alpha(e) belongs to eta = alpha sqrt(m* K sqrt(overlap)) with K = (8/3) E* sqrt(R*), i.e.
       // (4/3) kn; with kn itself the measured restitution comes out 0.05 too high (validation/hertz_chung_ooi).
-      fn = (2.0 / 3.0) * kn * c.overlap + law.tsujiAlpha * std::sqrt(4.0 / 3.0 * c.reducedMass * kn) * overlapRate;
+      const double eta = law.tsujiAlpha * std::sqrt(4.0 / 3.0 * c.reducedMass * kn);
+      fn = (2.0 / 3.0) * kn * c.overlap + eta * overlapRate;
+      if constexpr (Audit::kOn) {  // Hertz's potential (8/15) E* sqrt(R*) d^(5/2), from the law's modulus
+        audit.tally->normalStored += audit.weight * (8.0 / 15.0) * law.effectiveModulus * std::sqrt(c.reducedRadius) *
+                                     c.overlap * c.overlap * std::sqrt(c.overlap);
+        audit.tally->normalLost += audit.weight * eta * overlapRate * overlapRate * dt;
+      }
     }
     if (Slots::tangential(law) == TangentialModel::LinearCoulomb) kTangent = law.tangentialStiffness;
     if (Slots::tangential(law) == TangentialModel::Mindlin)
@@ -129,6 +155,9 @@ template <class Slots = AnySlots>
   if (Slots::adhesion(law) == AdhesionModel::LinearReversible)
     adhesion = c.overlap > 0 ? law.adhesionForce
                              : std::max(0.0, law.adhesionForce + law.adhesionStiffness * c.overlap);
+  if constexpr (Audit::kOn)
+    if (Slots::adhesion(law) == AdhesionModel::LinearReversible)
+      audit.tally->adhesionStored += audit.weight * adhesionPotential(law.adhesionForce, law.adhesionStiffness, c.overlap);
   ContactResult r{-(fn - adhesion) * n, Vec3::Zero(), Vec3::Zero(), fn - adhesion};
   if (c.overlap <= 0) return r;  // in adhesion range only: no friction, no rolling, no torsion
   const double limitScale = std::abs(fn);
@@ -136,7 +165,11 @@ template <class Slots = AnySlots>
   if (Slots::tangential(law) != TangentialModel::None) {
     detail::rotateIntoTangentPlane(state.sliding, n);
     const Vec3 tangentialVelocity = c.relativeVelocity - overlapRate * n;
+    [[maybe_unused]] const Vec3 before = state.sliding;
     const Vec3 ft = detail::springSlider(state.sliding, tangentialVelocity, kTangent, 0, law.friction * limitScale, dt);
+    if constexpr (Audit::kOn)
+      detail::tallySpring(audit.tally->tangential, audit.weight, kTangent, 0, before.squaredNorm(),
+                          state.sliding.squaredNorm(), state.sliding.dot(tangentialVelocity), 0, dt);
     r.force += ft;
     const Vec3 nxFt = n.cross(ft);
     r.torqueI += c.leverI * nxFt;
@@ -144,9 +177,15 @@ template <class Slots = AnySlots>
   }
   if (Slots::rolling(law) == RollingModel::SpringDashpotSlider) {
     detail::rotateIntoTangentPlane(state.rolling, n);
-    const Vec3 rollingVelocity = c.reducedRadius * c.relativeAngularVelocity.cross(n);
-    const Vec3 fr = detail::springSlider(state.rolling, rollingVelocity - rollingVelocity.dot(n) * n,
-                                         law.rollingStiffness, law.rollingDamping, law.rollingFriction * limitScale, dt);
+    Vec3 rollingVelocity = c.reducedRadius * c.relativeAngularVelocity.cross(n);
+    rollingVelocity -= rollingVelocity.dot(n) * n;
+    [[maybe_unused]] const Vec3 before = state.rolling;
+    const Vec3 fr = detail::springSlider(state.rolling, rollingVelocity, law.rollingStiffness, law.rollingDamping,
+                                         law.rollingFriction * limitScale, dt);
+    if constexpr (Audit::kOn)
+      detail::tallySpring(audit.tally->rolling, audit.weight, law.rollingStiffness, law.rollingDamping,
+                          before.squaredNorm(), state.rolling.squaredNorm(), state.rolling.dot(rollingVelocity),
+                          rollingVelocity.squaredNorm(), dt);
     const Vec3 torque = c.reducedRadius * n.cross(fr);
     r.torqueI += torque;
     r.torqueJ -= torque;
@@ -156,12 +195,14 @@ template <class Slots = AnySlots>
     rollingVelocity -= rollingVelocity.dot(n) * n;
     const double speed = std::max(rollingVelocity.norm(), law.rollingRegularisation);
     const Vec3 fr = (-law.rollingFriction * limitScale / speed) * rollingVelocity;
+    if constexpr (Audit::kOn) audit.tally->rolling.lost -= audit.weight * fr.dot(rollingVelocity) * dt;
     const Vec3 torque = c.reducedRadius * n.cross(fr);
     r.torqueI += torque;
     r.torqueJ -= torque;
   }
   if (Slots::torsion(law) == TorsionModel::SpringDashpotSlider) {
     const double spin = c.relativeAngularVelocity.dot(n);
+    [[maybe_unused]] const double before = state.twist;
     state.twist += spin * dt;
     double m = -law.torsionStiffness * state.twist - law.torsionDamping * spin;
     const double limit = law.torsionFriction * c.reducedRadius * limitScale;
@@ -169,6 +210,9 @@ template <class Slots = AnySlots>
       m = std::copysign(limit, m);
       state.twist = law.torsionStiffness > 0 ? -(m + law.torsionDamping * spin) / law.torsionStiffness : 0;
     }
+    if constexpr (Audit::kOn)
+      detail::tallySpring(audit.tally->torsion, audit.weight, law.torsionStiffness, law.torsionDamping, before * before,
+                          state.twist * state.twist, state.twist * spin, spin * spin, dt);
     r.torqueI += m * n;
     r.torqueJ -= m * n;
   }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "engine/build_run.hpp"
 
 #include <filesystem>
@@ -89,6 +90,8 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
   plan.outputs = buildAll<Output>(root.list("outputs"), context, errors);
   for (const auto& o : root.list("outputs")) plan.outputTypes.push_back(o.type);
+  // The energy balance needs the contacts' own account of what they store and dissipate.
+  settings.energyAudit = std::count(plan.outputTypes.begin(), plan.outputTypes.end(), "energy_balance") > 0;
   {
     const Params& c = root.section("checkpoint");
     plan.checkpoints.enabled = c.boolean("enabled");

@@ -36,6 +36,7 @@ Simulation::Kernel Simulation::chooseKernel() const {
 }
 
 std::string Simulation::contactKernelName() const {
+  if (settings_.energyAudit) return "general, with the energy audit (asked for by an energy_balance output)";
   switch (chooseKernel()) {
     case Kernel::LinearCoulomb: return "compiled for linear spring-dashpot + Coulomb friction";
     case Kernel::LinearFrictionless: return "compiled for linear spring-dashpot without friction";
@@ -46,6 +47,8 @@ std::string Simulation::contactKernelName() const {
 }
 
 void Simulation::computePairForces() {
+  // The audit tallies every contact's stored and dissipated energy (contact_energy.hpp): general kernel only.
+  if (settings_.energyAudit) return pairForces<AnySlots>(TallyContactEnergy{&tally_});
   switch (kernel_) {
     case Kernel::LinearCoulomb: return pairForces<LinearCoulombSlots>();
     case Kernel::LinearFrictionless: return pairForces<LinearFrictionlessSlots>();
@@ -56,8 +59,8 @@ void Simulation::computePairForces() {
 
 // The arrays are read through restrict-qualified pointers, so that the stores of the forces do not make the
 // compiler reload every array's address for the next pair (as in integration.cpp).
-template <class Slots>
-void Simulation::pairForces() {
+template <class Slots, class Audit>
+void Simulation::pairForces(Audit audit) {
   auto& p = particles_;
   const double* __restrict x = flatData(p.position);
   const double* __restrict v = flatData(p.velocity);
@@ -127,7 +130,8 @@ void Simulation::pairForces() {
     ContactState stored;
     stored.sliding = sign * sliding[k];
     if (spin) stored.rolling = rolling[k], stored.twist = twist[k];
-    const ContactResult r = computeContact<Slots>(*law, c, stored, dt);
+    if constexpr (Audit::kOn) audit.weight = reactionTo[k] == PairList::kNoReaction ? 0.5 : 1.0;
+    const ContactResult r = computeContact<Slots>(*law, c, stored, dt, audit);
     sliding[k] = sign * stored.sliding;
     if (spin) rolling[k] = stored.rolling, twist[k] = stored.twist;
     MVec(f + 3 * i) += r.force;

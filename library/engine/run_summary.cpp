@@ -87,7 +87,7 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double peakBytes = 1024.0 * static_cast<double>(usage.ru_maxrss);  // Linux reports kB
-  const json summary = {
+  json summary = {
       {"dpmapp", std::string(DPM_VERSION) + " (git " + DPM_GIT_REVISION + ")"},
       {"name", plan.name},
       {"status", status},
@@ -105,6 +105,16 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
                 {"peak_memory_bytes", peakBytes}, {"memory_before_case_bytes", baselineMemoryBytes},
                 {"run_memory_bytes_per_particle", n > 0 ? (peakBytes - baselineMemoryBytes) / n : 0.0}}},
       {"segments", json::parse(history.toJson())["segments"]}};
+  if (sim.settings().energyAudit) {  // asked for by an energy_balance output
+    const ContactEnergyLedger& c = sim.contactEnergy();
+    summary["energy_J"]["contact_audit"] = {
+        {"stored_at_start", c.storedAtStart},
+        {"stored_now", {{"normal", c.normal}, {"adhesion", c.adhesion}, {"tangential", c.tangential},
+                        {"rolling", c.rolling}, {"torsion", c.torsion}}},
+        {"dissipated", {{"normal", c.dissipatedNormal}, {"tangential", c.dissipatedTangential},
+                        {"rolling", c.dissipatedRolling}, {"torsion", c.dissipatedTorsion}}},
+        {"balance_error", auditedBalanceError(e, c)}};
+  }
   const auto target = folder / "summary.json";
   writeFileAtomically(target, summary.dump(2) + "\n");
   return target;

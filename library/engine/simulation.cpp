@@ -265,8 +265,10 @@ void Simulation::computeForces() {
   resetForces(p, settings_.gravity);
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
   records_.clear();
+  tally_ = {};
   computePairForces();
   wallForces();
+  if (settings_.energyAudit) ledger_.book(tally_);
   history_.dropEnded(step_);
 }
 
@@ -288,17 +290,23 @@ void Simulation::wallForces() {
         c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
         c.leverJ = 0;
         const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;
-        c.relativeAngularVelocity = p.angularVelocity[i];
+        // Relative to the wall's rotation: a sphere turning with a drum does not roll on it.
+        c.relativeAngularVelocity = p.angularVelocity[i] - wall.angularVelocity();
         c.relativeVelocity =
             p.velocity[i] - wall.velocityAt(contactPoint) + c.leverI * p.angularVelocity[i].cross(c.normal);
         c.reducedMass = p.mass(i);
         c.reducedRadius = p.radius[i];
         ContactState& state = history_.state(ContactHistory::wallKey(p.id[i], w, contact.feature), step_);
-        const ContactResult r = computeContact(law, c, state, settings_.timeStep);
+        const ContactResult r = settings_.energyAudit
+                                    ? computeContact(law, c, state, settings_.timeStep, TallyContactEnergy{&tally_})
+                                    : computeContact(law, c, state, settings_.timeStep);
         p.force[i] += r.force;
         p.torque[i] += r.torqueI;
         if (recording_) record(p.id[i], 0, static_cast<int>(w), contactPoint, c, r.force);
-        energy_.wallWork += settings_.timeStep * r.force.dot(wall.velocityAt(contactPoint));
+        // The wall's work: its surface velocity under the contact force, its spin under the couples it exerts
+        // (rolling, torsion: -torqueJ acts on the particle, torqueJ on the wall).
+        energy_.wallWork += settings_.timeStep * (r.force.dot(wall.velocityAt(contactPoint)) -
+                                                  r.torqueJ.dot(wall.angularVelocity()));
         wall.force -= r.force;
         // The contact force's moment about the reference point, and the couples (rolling, torsion) that act on
         // the wall without a force (torqueJ: the wall is body j, with no lever arm).
@@ -342,6 +350,10 @@ double Simulation::mechanicalEnergy(std::size_t i) const {
   const auto& p = particles_;
   return 0.5 * p.mass(i) * p.velocity[i].squaredNorm() + 0.5 * p.angularVelocity[i].squaredNorm() / p.invInertia[i] -
          p.mass(i) * settings_.gravity.dot(p.position[i]);
+}
+
+double auditedBalanceError(const EnergyBalance& e, const ContactEnergyLedger& c) {
+  return (e.now + c.stored() + c.dissipated()) - (e.start + c.storedAtStart + e.wallWork + e.inserted - e.removed + e.wrapped);
 }
 
 EnergyBalance Simulation::energyBalance() const {

@@ -11,6 +11,7 @@
 
 #include "boundaries/boundary.hpp"
 #include "insertion/inserter.hpp"
+#include "contact/contact_energy.hpp"
 #include "contact/contact_history.hpp"
 #include "contact/contact_table.hpp"
 #include "core/box.hpp"
@@ -41,6 +42,9 @@ struct SimulationSettings {
   // Use the contact kernel that reads every slot at run time even where one compiled for the scene's slot
   // set exists (the results are the same bit for bit; this is there to measure what generality costs).
   bool generalContactKernel = false;
+  // Tally what the contacts store and dissipate, by mechanism (contact_energy.hpp); the general kernel then
+  // runs with the audit compiled in. Asked for by an energy_balance output.
+  bool energyAudit = false;
   // Sort the owned particles by cell every this many list rebuilds (0: never).
   std::uint64_t sortEveryRebuilds = 10;
 };
@@ -60,6 +64,12 @@ struct EnergyBalance {
   double wrapped = 0;   // potential energy jumps of particles wrapped across a periodic face along gravity
   double dissipated() const { return start + wallWork + inserted - removed + wrapped - now; }
 };
+
+struct ContactEnergyLedger;
+// With the energy audit: (kinetic + potential + stored + dissipated) now minus what the scene started with and
+// received (at start + stored at start + wall work + inserted - removed + wrapped). Zero but for the
+// integration's error.
+double auditedBalanceError(const EnergyBalance& e, const ContactEnergyLedger& c);
 
 class Simulation {
  public:
@@ -99,6 +109,8 @@ class Simulation {
   double kineticEnergy() const { return translationalEnergy() + rotationalEnergy(); }  // owned particles
   double potentialEnergy() const;  // gravitational, -m g.x summed over the owned particles
   EnergyBalance energyBalance() const;
+  // The contacts' stored and dissipated energy by mechanism, when settings().energyAudit (zero otherwise).
+  const ContactEnergyLedger& contactEnergy() const { return ledger_; }
 
   // Checkpoints: everything that evolves during the run, bit for bit (the case provides the rest).
   // restoreState() is called on a simulation built from the same case; it checks what it reads.
@@ -128,8 +140,8 @@ class Simulation {
   // The force loop over the pair list (pair_forces.cpp), with the kernel chosen for the scene, and the
   // same for one slot set (contact_kernel.hpp: AnySlots or FixedSlots).
   void computePairForces();
-  template <class Slots>
-  void pairForces();
+  template <class Slots, class Audit = NoAudit>
+  void pairForces(Audit audit = {});
   // Which compiled kernel the particle pairs use: the one for the slot set of every law between the
   // species present, or the general one.
   enum class Kernel { General, LinearCoulomb, LinearFrictionless, HertzMindlin };
@@ -163,6 +175,8 @@ class Simulation {
   std::vector<std::unique_ptr<Wall>> walls_;
   ParticleStore particles_;
   ContactHistory history_;  // wall contacts; particle pairs keep theirs in pairs_
+  ContactEnergyTally tally_;    // this force computation's contact energies (energy audit only)
+  ContactEnergyLedger ledger_;  // their running totals
   PairList pairs_;
   std::vector<Vec3> referencePosition_;  // owned positions when the list was built
   std::vector<Vec3> ghostShift_;         // of each ghost from its origin

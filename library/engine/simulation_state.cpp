@@ -1,6 +1,7 @@
 // Simulation::saveState / restoreState: the evolving state of a run for checkpoints. The case rebuilds
 // everything else (species, laws, wall shapes and motions, settings), so a checkpoint stays small and a
 // restart reads the physics from the same case the run started with.
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -34,6 +35,12 @@ void restoreParts(BinaryReader& in, const char* name, std::vector<std::unique_pt
     one.expectEnd();
   }
   all.expectEnd();
+}
+
+// The energy audit's totals, in checkpoint order.
+std::array<double*, 10> auditedEnergies(ContactEnergyLedger& l) {
+  return {&l.normal, &l.adhesion, &l.tangential, &l.rolling, &l.torsion, &l.storedAtStart, &l.dissipatedNormal,
+          &l.dissipatedTangential, &l.dissipatedRolling, &l.dissipatedTorsion};
 }
 
 }  // namespace
@@ -72,6 +79,13 @@ void Simulation::saveState(BinaryWriter& out) const {
   saveParts(out, "walls", walls_);
   saveParts(out, "inserters", runInserters_);
   saveParts(out, "boundaries", runBoundaries_);
+  if (settings_.energyAudit) {  // the same case writes and reads it
+    BinaryWriter audit;
+    ContactEnergyLedger ledger = ledger_;
+    for (const double* e : auditedEnergies(ledger)) audit.put(*e);
+    audit.put<std::uint8_t>(ledger_.started);
+    out.putSection("energy_audit", audit);
+  }
 }
 
 void Simulation::restoreState(BinaryReader& in) {
@@ -124,6 +138,16 @@ void Simulation::restoreState(BinaryReader& in) {
   restoreParts(in, "walls", walls_);
   restoreParts(in, "inserters", runInserters_);
   restoreParts(in, "boundaries", runBoundaries_);
+  ContactEnergyLedger ledger;
+  if (settings_.energyAudit) {
+    BinaryReader audit = in.section("energy_audit");
+    for (double* e : auditedEnergies(ledger)) {
+      *e = audit.get<double>();
+      if (!std::isfinite(*e)) audit.fail("an audited energy is not finite");
+    }
+    ledger.started = audit.get<std::uint8_t>() != 0;
+    audit.expectEnd();
+  }
 
   // All read and checked: take it over.
   time_ = time;
@@ -134,6 +158,7 @@ void Simulation::restoreState(BinaryReader& in) {
   removed_ = removed;
   candidatePairs_ = candidates;
   energy_ = energy;
+  ledger_ = ledger;
   rng_ = rng;
   particles_ = std::move(particles);
   std::unordered_map<std::uint64_t, ContactState> pairStates;

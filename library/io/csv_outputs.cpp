@@ -133,6 +133,31 @@ class EnergySeries final : public CsvOutput {
   }
 };
 
+// The energy balance from the contacts' audit (contact_energy.hpp): every column in J, and the balance
+// error = (kinetic + potential + stored + dissipated) now - (at start + wall work + inserted - removed + wrapped),
+// which integration alone makes nonzero: O(dt) relative to the energy that flowed (docs/energy-balance.md).
+class EnergyBalanceSeries final : public CsvOutput {
+ public:
+  EnergyBalanceSeries(const Params& p) : CsvOutput(p, "energy_balance") {}
+
+ private:
+  std::string header() const override {
+    return "step,time,kinetic,potential,stored_normal,stored_adhesion,stored_tangential,stored_rolling,stored_torsion,"
+           "dissipated_normal,dissipated_tangential,dissipated_rolling,dissipated_torsion,work_by_walls,inserted,"
+           "removed,periodic_wrapping,at_start,balance_error";
+  }
+  void rows(const Simulation& s, std::ostream& out) const override {
+    const EnergyBalance e = s.energyBalance();
+    const ContactEnergyLedger& c = s.contactEnergy();
+    out << s.steps() << ',' << s.time();
+    for (double v : {s.kineticEnergy(), s.potentialEnergy(), c.normal, c.adhesion, c.tangential, c.rolling, c.torsion,
+                     c.dissipatedNormal, c.dissipatedTangential, c.dissipatedRolling, c.dissipatedTorsion, e.wallWork,
+                     e.inserted, e.removed, e.wrapped, e.start + c.storedAtStart, auditedBalanceError(e, c)})
+      out << ',' << v;
+    out << '\n';
+  }
+};
+
 void commonKeys(Spec& s, const std::string& file) {
   declareScheduleKeys(s, "rows", "a row every step");
   s.string("file", "file name inside the run folder").byDefault(file);
@@ -161,6 +186,15 @@ void registerCsvOutputs(Catalog& catalog) {
            "CSV time series of the kinetic energies, contacts, particles and the neighbour search's candidate pairs so far");
     commonKeys(s, "energy.csv");
     add<EnergySeries>(catalog, std::move(s));
+  }
+  {
+    Spec s("energy_balance",
+           "CSV time series of the energy balance: kinetic, potential, the energy stored and dissipated in the contacts "
+           "by mechanism (normal, adhesion, tangential, rolling, torsion), the work of moving walls, the energy inserted, "
+           "removed and wrapped, and the balance error. Declaring it turns on the contacts' energy audit, which runs "
+           "the general contact kernel (slower than a compiled one: for checks, not production runs)");
+    commonKeys(s, "energy_balance.csv");
+    add<EnergyBalanceSeries>(catalog, std::move(s));
   }
 }
 

@@ -49,6 +49,7 @@ class Wall {
   void contacts(const Vec3& x, double range, std::vector<WallContact>& out) const;
   // Velocity of the wall's material point at x.
   Vec3 velocityAt(const Vec3& x) const { return velocity_ + angularVelocity_.cross(x - reference_); }
+  const Vec3& angularVelocity() const { return angularVelocity_; }
   // Moves the wall from time t to t + dt (midpoint rule for both translation and rotation).
   void advance(double t, double dt);
   virtual SurfaceMesh surface(const Box& view) const = 0;

@@ -72,7 +72,8 @@ class Restart(unittest.TestCase):
             for _, f in entries:
                 self.assertTrue((folder / f).is_file(), f)
             self.assertEqual(entries, pvd_entries(self.straight / name), name)
-        self.assertEqual((folder / "energy.csv").read_bytes(), (self.straight / "energy.csv").read_bytes())
+        for name in ("energy.csv", "energy_balance.csv"):
+            self.assertEqual((folder / name).read_bytes(), (self.straight / name).read_bytes(), name)
 
     def test_half_then_restart_with_later_end_time_is_bit_identical(self):
         half_case = self.tmp / "half.yaml"
@@ -215,6 +216,7 @@ ALL_OUTPUTS = """outputs:
   - {type: vtk, every_steps: 500, contacts: true}
   - {type: hdf5, every_steps: 250, contacts: true}
   - {type: energy_series, every_steps: 100}
+  - {type: energy_balance, every_steps: 75}
   - {type: particle_trace, every_steps: 50, max_particles: 5}
 """
 

@@ -1,7 +1,7 @@
 # A small scene that exercises everything a checkpoint must carry: frictional contacts with rolling
 # resistance (contact history), a periodic axis with gravity along it (wrapping), a conveyor floor and a
 # descending lid (moving walls with state), insertion during the run from two species (insertion state,
-# random stream), and an outflow box (removal). Used by tests/cli/test_restart.py.
+# random stream), an outflow box (removal), and the energy audit (its totals). Used by tests/cli/test_restart.py.
 simulation:
   name: restart_mix
   end_time: 0.06 s
@@ -51,6 +51,7 @@ boundaries:
 outputs:
   - {type: vtk, every_steps: 500}
   - {type: energy_series, every_steps: 100}
+  - {type: energy_balance, every_steps: 100}
 
 checkpoint:
   every_steps: 1000
