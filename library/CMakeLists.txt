@@ -17,4 +17,7 @@ execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJEC
 if(NOT DPM_GIT_REVISION)
   set(DPM_GIT_REVISION "unknown")
 endif()
-target_compile_definitions(dpm PUBLIC DPM_VERSION="${PROJECT_VERSION}" DPM_GIT_REVISION="${DPM_GIT_REVISION}")
+# Only on the files that print them: a definition on the whole target made every reconfigure (a new commit, a
+# new test file) recompile the library, the app and the tests.
+set_source_files_properties(engine/checkpoint.cpp engine/run_summary.cpp io/hdf5_output.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "DPM_VERSION=\"${PROJECT_VERSION}\";DPM_GIT_REVISION=\"${DPM_GIT_REVISION}\"")

@@ -76,8 +76,16 @@ void checkResources(const std::vector<std::unique_ptr<Inserter>>& inserters, boo
   std::vector<PlannedParticles> plans;
   plans.reserve(inserters.size());
   for (const auto& inserter : inserters) {
-    if (inserter->actsDuringRun() && particlesRemovedDuringRun) continue;
     plans.push_back(inserter->planned());
+    // With an outflow, run-time insertion is bounded by what can be present at once.
+    if (inserter->actsDuringRun() && particlesRemovedDuringRun) {
+      if (plans.back().atOnce < 0) {
+        plans.pop_back();
+        continue;
+      }
+      plans.back().count = plans.back().atOnce;
+      plans.back().basis = plans.back().atOnceBasis;
+    }
     const PlannedParticles& plan = plans.back();
     if (tooMany(plan.count)) {
       refuse(plan.where, plan.count, "this insertion (" + plan.basis + ") would create");

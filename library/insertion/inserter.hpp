@@ -21,6 +21,10 @@ struct PlannedParticles {
   double count = 0;       // an estimate from above; may be huge or infinite for a case that asks too much
   SourceLocation where;   // the key that sets it
   std::string basis;      // how it was estimated, for the message ("lattice sites", "rate x duration")
+  // The most present at once when an outflow removes particles during the run (a region's capacity for
+  // insertion at a rate); negative: the same as `count`.
+  double atOnce = -1;
+  std::string atOnceBasis;
 };
 
 class Inserter {

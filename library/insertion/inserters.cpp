@@ -1,7 +1,9 @@
 // Initial insertion: one particle, a lattice, or random positions without overlap in a box.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -97,6 +99,58 @@ Vec3 separation(const Vec3& a, const Vec3& b, const Topology& topology, const Bo
     if (topology.periodic[static_cast<std::size_t>(ax)]) d[ax] -= period[ax] * std::round(d[ax] / period[ax]);
   return d;
 }
+
+// Random close packing of equal spheres; random sequential placement jams lower still (about 0.38).
+constexpr double kRandomCloseFraction = 0.64;
+
+// A hash grid of the particles already placed, so that a trial position is checked against its neighbourhood
+// only (the random placement inserters). Cells are at least as wide as the largest diameter; across a periodic
+// axis they wrap round (a whole number of cells fills the period).
+class PlacedParticles {
+ public:
+  PlacedParticles(const ParticleStore& particles, double largestRadius, const Topology& topology, const Box& domain)
+      : particles_(particles), topology_(topology), domain_(domain) {
+    for (std::size_t i = 0; i < particles.owned(); ++i) largestRadius = std::max(largestRadius, particles.radius[i]);
+    for (int a = 0; a < 3; ++a) {
+      const bool periodic = topology.periodic[static_cast<std::size_t>(a)];
+      cells_[a] = periodic ? std::max(1LL, static_cast<long long>(std::floor(domain.size()[a] / (2 * largestRadius)))) : 0;
+      width_[a] = periodic ? domain.size()[a] / static_cast<double>(cells_[a]) : 2 * largestRadius;
+    }
+    for (std::size_t i = 0; i < particles.owned(); ++i) add(i);
+  }
+  // Whether a sphere of radius r at x overlaps none of the particles (none larger than the grid was made for).
+  bool isFree(const Vec3& x, double r) const {
+    const long long ci = cellOf(x, 0), cj = cellOf(x, 1), ck = cellOf(x, 2);
+    for (long long i = ci - 1; i <= ci + 1; ++i)
+      for (long long j = cj - 1; j <= cj + 1; ++j)
+        for (long long k = ck - 1; k <= ck + 1; ++k) {
+          const auto it = grid_.find(key(i, j, k));
+          if (it == grid_.end()) continue;
+          for (std::size_t q : it->second)
+            if (separation(x, particles_.position[q], topology_, domain_).norm() < r + particles_.radius[q]) return false;
+        }
+    return true;
+  }
+  void add(std::size_t i) {
+    const Vec3& x = particles_.position[i];
+    grid_[key(cellOf(x, 0), cellOf(x, 1), cellOf(x, 2))].push_back(i);
+  }
+
+ private:
+  long long wrap(long long i, int a) const { return cells_[a] ? ((i % cells_[a]) + cells_[a]) % cells_[a] : i; }
+  long long cellOf(const Vec3& x, int a) const {
+    return wrap(static_cast<long long>(std::floor((x[a] - domain_.min[a]) / width_[a])), a);
+  }
+  long long key(long long i, long long j, long long k) const {
+    return (wrap(i, 0) * 73856093LL) ^ (wrap(j, 1) * 19349663LL) ^ (wrap(k, 2) * 83492791LL);
+  }
+  const ParticleStore& particles_;
+  Topology topology_;
+  Box domain_;
+  long long cells_[3];
+  double width_[3];
+  std::unordered_map<long long, std::vector<std::size_t>> grid_;
+};
 
 // A uniformly random centre for a sphere of radius r inside the region (wholly, except across periodic faces).
 Vec3 randomCentre(const Box& region, double r, const Topology& topology, std::mt19937_64& rng) {
@@ -229,57 +283,18 @@ class RandomBoxInserter final : public Inserter {
 
   void insert(ParticleStore& particles, BuildContext& context) override {
     const std::size_t first = particles.owned();
-    double largest = common_.radius->largest();
-    for (std::size_t i = 0; i < particles.owned(); ++i) largest = std::max(largest, particles.radius[i]);
-    // A hash grid of everything already placed, so each trial checks only its neighbourhood. Across a
-    // periodic axis the cells wrap round (a whole number of cells at least 2 radii wide fills the period).
-    const Box& domain = context.domain;
-    long long cells[3];
-    double width[3];
-    for (int a = 0; a < 3; ++a) {
-      const bool periodic = context.topology.periodic[static_cast<std::size_t>(a)];
-      cells[a] = periodic ? std::max(1LL, static_cast<long long>(std::floor(domain.size()[a] / (2 * largest)))) : 0;
-      width[a] = periodic ? domain.size()[a] / static_cast<double>(cells[a]) : 2 * largest;
-    }
-    auto wrap = [&](long long i, int a) { return cells[a] ? ((i % cells[a]) + cells[a]) % cells[a] : i; };
-    auto cellOf = [&](const Vec3& x, int a) {
-      return wrap(static_cast<long long>(std::floor((x[a] - domain.min[a]) / width[a])), a);
-    };
-    auto key = [&](long long i, long long j, long long k) {
-      return (wrap(i, 0) * 73856093LL) ^ (wrap(j, 1) * 19349663LL) ^ (wrap(k, 2) * 83492791LL);
-    };
-    std::unordered_map<long long, std::vector<std::size_t>> grid;
-    for (std::size_t i = 0; i < particles.owned(); ++i)
-      grid[key(cellOf(particles.position[i], 0), cellOf(particles.position[i], 1), cellOf(particles.position[i], 2))]
-          .push_back(i);
-    auto distance = [&](const Vec3& a, const Vec3& b) {
-      return separation(a, b, context.topology, context.domain).norm();
-    };
+    PlacedParticles placed(particles, common_.radius->largest(), context.topology, context.domain);
     for (long long n = 0; n < count_; ++n) {
       const double r = common_.radius->sample(context.rng);
       const std::size_t kind = common_.pick(context.rng);
-      bool placed = false;
-      for (long long attempt = 0; attempt < attempts_ && !placed; ++attempt) {
+      bool done = false;
+      for (long long attempt = 0; attempt < attempts_ && !done; ++attempt) {
         const Vec3 x = randomCentre(region_, r, context.topology, context.rng);
-        bool free = true;
-        const long long ci = cellOf(x, 0), cj = cellOf(x, 1), ck = cellOf(x, 2);
-        for (long long i = ci - 1; i <= ci + 1 && free; ++i)
-          for (long long j = cj - 1; j <= cj + 1 && free; ++j)
-            for (long long k = ck - 1; k <= ck + 1 && free; ++k) {
-              const auto it = grid.find(key(i, j, k));
-              if (it == grid.end()) continue;
-              for (std::size_t q : it->second)
-                if (distance(x, particles.position[q]) < r + particles.radius[q]) {
-                  free = false;
-                  break;
-                }
-            }
-        if (!free) continue;
-        const auto i = particles.addOwned(x, Vec3::Zero(), r, common_.densities[kind], common_.species[kind]);
-        grid[key(ci, cj, ck)].push_back(i);
-        placed = true;
+        if (!placed.isFree(x, r)) continue;
+        placed.add(particles.addOwned(x, Vec3::Zero(), r, common_.densities[kind], common_.species[kind]));
+        done = true;
       }
-      if (!placed)
+      if (!done)
         throw CaseError(common_.where, "could place only " + std::to_string(n) + " of " + std::to_string(count_) +
                                            " particles without overlap after " + std::to_string(attempts_) +
                                            " attempts each; enlarge the region, lower 'count' or raise 'max_attempts'");
@@ -288,8 +303,6 @@ class RandomBoxInserter final : public Inserter {
   }
 
  private:
-  // Random close packing of equal spheres; random sequential placement jams lower still (about 0.38).
-  static constexpr double kRandomCloseFraction = 0.64;
   Common common_;
   Box region_;
   long long count_, attempts_;
@@ -326,7 +339,8 @@ class RateBoxInserter final : public Inserter {
       }
       total /= mass;
     }
-    return {std::isnan(total) ? std::numeric_limits<double>::infinity() : total, rateWhere_, "rate x duration"};
+    total = std::isnan(total) ? std::numeric_limits<double>::infinity() : total;
+    return {total, rateWhere_, "rate x duration", std::min(total, regionCapacity()), "the region's capacity"};
   }
 
   void insert(ParticleStore&, BuildContext&) override {}
@@ -337,8 +351,11 @@ class RateBoxInserter final : public Inserter {
 
   std::size_t duringRun(ParticleStore& particles, double t, double dt, std::mt19937_64& rng) override {
     if (t + dt <= start_ || t >= stop_) return 0;
-    owed_ += std::max(0.0, rate_(t + 0.5 * dt)) * dt;
+    // What is owed never exceeds what the region can hold: a huge rate fills the region, it does not build up
+    // a debt that later steps (with an outflow emptying the region) would pay without end.
+    owed_ = std::min(owed_ + std::max(0.0, rate_(t + 0.5 * dt)) * dt, mostOwed());
     std::size_t added = 0;
+    std::optional<PlacedParticles> placed;  // built at the first trial of the step
     for (;;) {
       if (nextRadius_ < 0) {
         nextRadius_ = common_.radius->sample(rng);
@@ -347,10 +364,11 @@ class RateBoxInserter final : public Inserter {
       const double density = common_.densities[nextKind_];
       const double need = massRate_ ? density * 4.0 / 3.0 * std::numbers::pi * std::pow(nextRadius_, 3) : 1.0;
       if (owed_ < need) break;
+      if (!placed) placed.emplace(particles, common_.radius->largest(), topology_, domain_);
       Vec3 x;
-      if (!findFreeSpot(particles, nextRadius_, rng, x)) break;  // full for now
-      particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density,
-                         common_.species[nextKind_]);
+      if (!findFreeSpot(*placed, nextRadius_, rng, x)) break;  // full for now
+      placed->add(particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density,
+                                     common_.species[nextKind_]));
       owed_ -= need;
       nextRadius_ = -1;
       ++added;
@@ -371,16 +389,23 @@ class RateBoxInserter final : public Inserter {
   }
 
  private:
-  // Brute force over the particles: insertion places a few particles per step, each costing O(N).
-  bool findFreeSpot(const ParticleStore& particles, double r, std::mt19937_64& rng, Vec3& x) const {
+  bool findFreeSpot(const PlacedParticles& placed, double r, std::mt19937_64& rng, Vec3& x) const {
     for (long long attempt = 0; attempt < attempts_; ++attempt) {
       x = randomCentre(region_, r, topology_, rng);
-      bool free = true;
-      for (std::size_t q = 0; q < particles.owned() && free; ++q)
-        free = separation(x, particles.position[q], topology_, domain_).norm() >= r + particles.radius[q];
-      if (free) return true;
+      if (placed.isFree(x, r)) return true;
     }
     return false;
+  }
+  // Random close packing of the smallest particles in the region: more can never be placed at once.
+  double regionCapacity() const {
+    return kRandomCloseFraction * region_.size().prod() / (4.0 / 3.0 * std::numbers::pi * std::pow(common_.radius->smallest(), 3));
+  }
+  // The most the inserter may owe: the region's capacity and one, in particles, or in kg for a mass rate (with
+  // the heaviest particle).
+  double mostOwed() const {
+    if (!massRate_) return regionCapacity() + 1;
+    const double heaviest = *std::max_element(common_.densities.begin(), common_.densities.end());
+    return (regionCapacity() + 1) * heaviest * 4.0 / 3.0 * std::numbers::pi * std::pow(common_.radius->largest(), 3);
   }
 
   Common common_;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 
@@ -62,4 +63,26 @@ TEST(RateInsertion, InsertedParticlesNeverOverlap) {
   for (int i = 0; i < 500; ++i) s.step();
   ASSERT_GT(s.particles().owned(), 100u);
   EXPECT_LT(s.largestOverlap().relative, 0.05);  // only the small overlaps of real contacts
+}
+
+// Fuzzing finding F1 (fuzz-findings.md): a huge rate with an outflow once built up an endless debt, paid by
+// brute-force placement (O(N) per trial). Now the debt is capped at the region's capacity and trials look up a
+// cell grid: each step places particles until 1000 trials in a row fail, never more than random close
+// packing (64%) of the region could hold, and takes milliseconds.
+TEST(RateInsertion, AHugeRateWithAnOutflowFillsTheRegionOnceAndGoesOn) {
+  RunPlan plan = test::planFromYaml("huge_rate",
+                                    "simulation: {end_time: 1, domain: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}}\n"
+                                    "species: [{name: glass, density: 2500}]\n"
+                                    "contact_laws:\n  - normal: {type: linear_spring_dashpot, stiffness: 1000}\n"
+                                    "particles:\n  - {type: rate_box, species: glass, rate: 1e15, radius: 4 mm, "
+                                    "region: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}}\n"
+                                    "boundaries:\n  - {type: delete_box, region: {min: [0, 0, 0], max: [0.001, 0.001, 0.001]}}\n");
+  Simulation& s = *plan.simulation;
+  s.step();
+  const double sphere = 4.0 / 3.0 * std::numbers::pi * std::pow(4e-3, 3), region = 1e-3;
+  const double filled = static_cast<double>(s.particles().owned()) * sphere / region;
+  std::printf("[reference] one step of rate 1e15: %zu particles, %.1f%% of the region\n", s.particles().owned(), 100 * filled);
+  EXPECT_GT(filled, 0.1);  // hundreds in the first step: the rate is honoured as far as there is room
+  for (int k = 0; k < 20; ++k) s.step();
+  EXPECT_LT(static_cast<double>(s.particles().owned()) * sphere / region, 0.64);
 }

@@ -96,8 +96,17 @@ TEST(SceneRules, ResourceGuardIntegratesTheInsertionRate) {
   const std::string message = refusal("guard_rate", pour, {.maxMemoryBytes = 1e5});
   EXPECT_NE(message.find("this insertion (rate x duration) would create 200 particles"), std::string::npos) << message;
   EXPECT_EQ(refusal("guard_rate_fits", pour, {.maxMemoryBytes = 3e5}), "");
+  // With an outflow, what can be present at once is bounded by the region's capacity as well (random close
+  // packing of its smallest particles: 0.64 x 3.2e-5 m^3 / 4.19e-9 m^3 = 4,890 here): a pour of 1e5 particles
+  // in all fits 9.5 MiB with an outflow, not without one.
   const std::string outflow = "boundaries: [{type: delete_box, region: {min: [0, 0, 0], max: [0.04, 0.04, 0.01]}}]\n";
-  EXPECT_EQ(refusal("guard_rate_outflow", pour + outflow, {.maxMemoryBytes = 1e5}), "");
+  std::string longPour = pour;
+  longPour.replace(longPour.find("rate: 2000"), 10, "rate: 1e6 ");
+  EXPECT_EQ(refusal("guard_rate_outflow", longPour + outflow, {.maxMemoryBytes = 1e7}), "");
+  EXPECT_NE(refusal("guard_rate_no_outflow", longPour, {.maxMemoryBytes = 1e7}).find("rate x duration"), std::string::npos);
+  const std::string capacity = refusal("guard_rate_outflow_small", longPour + outflow, {.maxMemoryBytes = 1e6});
+  EXPECT_NE(capacity.find("this insertion (the region's capacity) would create 4889.24 particles"), std::string::npos)
+      << capacity;
 }
 
 TEST(SceneRules, ByteSizesRead) {
