@@ -1,6 +1,7 @@
 // Walls against their geometry: distance, normal and contact point; motion (translation and rotation).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 
@@ -203,4 +204,43 @@ TEST(IntersectionWall, UnitCubeFaceEdgeAndCorner) {
   EXPECT_NEAR(c[0].distance, 0.1 * std::sqrt(3.0), 1e-12);
   EXPECT_TRUE(contactsOf(cube, Vec3(1.15, 1.15, 1.15), 0.2).empty());  // within 0.2 of each plane, not of the cube
   EXPECT_EQ(cube.surface(Box{Vec3(-1, -1, -1), Vec3(2, 2, 2)}).polygons.size(), 6u);
+}
+
+// The same distances for a tilted unit cube 10 km from the origin: the faces' intersection points then carry
+// round-off of ~1e-12 m, which the inside test must tolerate (its tolerance scales with the coordinates).
+namespace {
+// One contact at `distance` along `normal` (unit) from the wall, to 1e-9 (10 km x a few ulps, far above).
+void expectOneContact(const Wall& wall, const Vec3& x, double distance, const Vec3& normal) {
+  const auto c = contactsOf(wall, x, 0.2);
+  ASSERT_EQ(c.size(), 1u) << "at " << x.transpose();
+  EXPECT_NEAR(c[0].distance, distance, 1e-9) << "at " << x.transpose();
+  EXPECT_LT((c[0].normal - normal).norm(), 1e-9) << "at " << x.transpose();
+}
+}  // namespace
+
+TEST(IntersectionWall, TiltedCubeFarFromTheOriginFaceEdgeAndCorner) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Vec3(1, 1, 1).normalized()).toRotationMatrix();
+  const Vec3 centre(1e4, 5e3, 8e3);
+  std::string faces;
+  char buffer[300];
+  for (int axis = 0; axis < 3; ++axis)
+    for (double side : {-1.0, 1.0}) {
+      const Vec3 n = side * R.col(axis), point = centre + 0.5 * n;
+      std::snprintf(buffer, sizeof buffer, "%s{point: [%.17g, %.17g, %.17g], normal: [%.17g, %.17g, %.17g]}",
+                    faces.empty() ? "" : ", ", point.x(), point.y(), point.z(), n.x(), n.y(), n.z());
+      faces += buffer;
+    }
+  RunPlan plan = withWall("far_cube", "{type: intersection, species: s, faces: [" + faces + "]}", "", "", "[-0.5, -0.5, -0.5]");
+  const Wall& cube = *plan.simulation->walls()[0];
+  // Points in the cube's body frame (centre at 0, half-side 0.5), 0.1 beyond a face, an edge or a corner.
+  std::vector<Vec3> beyond = {{0, 0, 0.6}};
+  for (double a : {-0.6, 0.6})
+    for (double b : {-0.6, 0.6}) {
+      beyond.push_back({a, b, 0}), beyond.push_back({a, 0, b}), beyond.push_back({0, a, b});
+      beyond.push_back({a, b, -0.6}), beyond.push_back({a, b, 0.6});
+    }
+  for (const Vec3& local : beyond) {
+    const Vec3 outside = (local.array().abs() > 0.5).cast<double>() * local.array().sign();  // which faces
+    expectOneContact(cube, centre + R * local, 0.1 * outside.norm(), R * outside.normalized());
+  }
 }
