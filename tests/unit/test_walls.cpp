@@ -1,12 +1,15 @@
 // Walls against their geometry: distance, normal and contact point; motion (translation and rotation).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <numbers>
 
 #include "../integration/case_helpers.hpp"
 #include "walls/plane_wall.hpp"
+#include "walls/triangle_wall.hpp"
 
 using namespace dpm;
 using test::contactsOf;
@@ -242,5 +245,88 @@ TEST(IntersectionWall, TiltedCubeFarFromTheOriginFaceEdgeAndCorner) {
   for (const Vec3& local : beyond) {
     const Vec3 outside = (local.array().abs() > 0.5).cast<double>() * local.array().sign();  // which faces
     expectOneContact(cube, centre + R * local, 0.1 * outside.norm(), R * outside.normalized());
+  }
+}
+
+// Surfaces drawn for ParaView, against exact areas: a polygon's area from Newell's formula (half the norm of
+// the sum of p_k x p_k+1, exact for a planar polygon), every index checked first.
+namespace {
+double surfaceArea(const SurfaceMesh& mesh) {
+  double area = 0;
+  for (const auto& polygon : mesh.polygons) {
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const int a = polygon[k], b = polygon[(k + 1) % polygon.size()];
+      EXPECT_TRUE(a >= 0 && a < static_cast<int>(mesh.points.size()) && b >= 0 && b < static_cast<int>(mesh.points.size()));
+      if (a < 0 || b < 0 || a >= static_cast<int>(mesh.points.size()) || b >= static_cast<int>(mesh.points.size())) return -1;
+      sum += mesh.points[static_cast<std::size_t>(a)].cross(mesh.points[static_cast<std::size_t>(b)]);
+    }
+    area += 0.5 * sum.norm();
+  }
+  return area;
+}
+}  // namespace
+
+// A plane z = 0.5 through a 1 x 2 x 1 view: the 1 x 2 rectangle. A tilted plane x + z = 0.8 through the unit
+// cube: a 0.8 sqrt(2) x 1 rectangle whose corners cut the cube's edges inside (not at their ends), every point
+// on the plane.
+TEST(PlaneWall, SurfaceCutHasTheAreaOfTheSection) {
+  EXPECT_NEAR(surfaceArea(PlaneWall(0, Vec3(0, 0, 0.5), Vec3(0, 0, 1)).surface(Box{Vec3(0, 0, 0), Vec3(1, 2, 1)})), 2, 1e-12);
+  const Vec3 n = Vec3(1, 0, 1).normalized();
+  const SurfaceMesh tilted = PlaneWall(0, Vec3(0.4, 0, 0.4), n).surface(Box{Vec3(0, 0, 0), Vec3(1, 1, 1)});
+  for (const auto& p : tilted.points) EXPECT_NEAR(n.dot(p - Vec3(0.4, 0, 0.4)), 0, 1e-12) << p.transpose();
+  EXPECT_NEAR(surfaceArea(tilted), 0.8 * std::sqrt(2.0), 1e-12);
+}
+
+// 48 flat strips round the axis, as long as the view's diagonal: 48 x (2 R sin(pi/48)) x length.
+TEST(CylinderWall, SurfaceHasTheAreaOfTheInscribedPrism) {
+  RunPlan plan = withWall("cyl_surface", "{type: cylinder, species: s, point: [0, 0, 0], axis: [0, 0, 1], radius: 0.8}");
+  const Box view{Vec3(-1, -1, -1), Vec3(1, 1, 1)};
+  const SurfaceMesh mesh = plan.simulation->walls()[0]->surface(view);
+  for (const auto& p : mesh.points) EXPECT_NEAR(std::hypot(p.x(), p.y()), 0.8, 1e-12);
+  EXPECT_NEAR(surfaceArea(mesh), 48 * 2 * 0.8 * std::sin(std::numbers::pi / 48) * view.size().norm(), 1e-12);
+}
+
+// A frustum from radius 0.2 at height 0 to 0.6 at height 0.5, 48 isosceles trapezoids: parallel sides
+// 2 r sin(pi/48), their distance sqrt(((r2 - r1) cos(pi/48))^2 + h^2).
+TEST(AxisymmetricWall, SurfaceHasTheAreaOfTheInscribedFrustum) {
+  RunPlan plan = withWall("axi_surface", "{type: axisymmetric, species: s, point: [0, 0, -0.5], axis: [0, 0, 1], "
+                                         "radii: [0.2, 0.6, 0.6], heights: [0, 0.5, 0.8]}");
+  const SurfaceMesh mesh = plan.simulation->walls()[0]->surface(Box{Vec3(-1, -1, -1), Vec3(1, 1, 1)});
+  const double s = std::sin(std::numbers::pi / 48), c = std::cos(std::numbers::pi / 48);
+  const double cone = 48 * (0.2 + 0.6) * s * std::hypot((0.6 - 0.2) * c, 0.5), tube = 48 * 2 * 0.6 * s * 0.3;
+  EXPECT_EQ(mesh.points.size(), 3u * 48);
+  EXPECT_NEAR(surfaceArea(mesh), cone + tube, 1e-12);
+}
+
+// The closest point on a triangle (Ericson's Voronoi-region walk) against an independent construction: the
+// projection onto the plane when its barycentric coordinates are all >= 0, else the nearest of the three edges'
+// clamped projections. Random triangles (acute and obtuse) and points on every side of them.
+TEST(TriangleWall, ClosestPointAgreesWithProjectionOrNearestEdge) {
+  auto onSegment = [](const Vec3& p, const Vec3& a, const Vec3& b) {
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    return Vec3(a + t * (b - a));
+  };
+  auto independent = [&](const Vec3& p, const Triangle& t) {
+    const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
+    const Vec3 q = p - (p - t[0]).dot(n) / n.squaredNorm() * n;
+    // barycentric coordinates of q: signed areas of the sub-triangles over the whole
+    const double u = (t[2] - t[1]).cross(q - t[1]).dot(n), v = (t[0] - t[2]).cross(q - t[2]).dot(n),
+                 w = (t[1] - t[0]).cross(q - t[0]).dot(n);
+    if (u >= 0 && v >= 0 && w >= 0) return q;
+    Vec3 best = onSegment(p, t[0], t[1]);
+    for (const Vec3& e : {onSegment(p, t[1], t[2]), onSegment(p, t[2], t[0])})
+      if ((p - e).squaredNorm() < (p - best).squaredNorm()) best = e;
+    return best;
+  };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  auto random = [&] { return Vec3(unit(rng), unit(rng), unit(rng)); };
+  for (int k = 0; k < 20000; ++k) {
+    const Triangle t{random(), random(), random()};
+    if ((t[1] - t[0]).cross(t[2] - t[0]).norm() < 1e-3) continue;  // nearly degenerate: ill-conditioned
+    const Vec3 p = 2 * random();
+    const double expected = (p - independent(p, t)).norm(), got = (p - closestPointOnTriangle(p, t)).norm();
+    ASSERT_NEAR(got, expected, 1e-12) << "triangle " << k;
   }
 }
