@@ -123,3 +123,37 @@ TEST(ReferenceAdhesionTorsion, TorsionSpringOscillatesWithThePeriodOfTheReducedM
   EXPECT_NEAR(largest / (w1 - w2), 1, 1e-4);  // undamped, below the slider's limit: no loss
   EXPECT_NEAR(overlap(s) / (fmax / kKn), 1, 1e-6) << "the twist must not disturb the normal contact";
 }
+
+// The same pair with a torsion dashpot g: theta'' + (g/I*) theta' + (k_t/I*) theta = 0, an underdamped
+// oscillator whose relative spin peaks decay by exp(-g T_d / 2I*) per damped period T_d = 2 pi / w_d,
+// w_d = sqrt(k_t/I* - (g/2I*)^2). g = 6.2e-10 N m s/rad gives a damping ratio of 0.05 (a decay of 27% a period).
+// The peaks are sampled every step: (w dt)^2 / 8 = 8e-6 relative; 1e-3 allows for the interpolation.
+TEST(ReferenceAdhesionTorsion, TorsionDashpotDampsTheTwistAtTheAnalyticRate) {
+  const double m1 = 2500 * 4.0 / 3.0 * std::numbers::pi * std::pow(kR1, 3);
+  const double m2 = 1000 * 4.0 / 3.0 * std::numbers::pi * std::pow(kR2, 3);
+  const double i1 = 0.4 * m1 * kR1 * kR1, i2 = 0.4 * m2 * kR2 * kR2, iStar = i1 * i2 / (i1 + i2), kt = 1e-5, g = 6.2e-10;
+  const double gamma = g / (2 * iStar), wd = std::sqrt(kt / iStar - gamma * gamma);
+  const double w1 = 9.0, w2 = -w1 * i1 / i2, fmax = 0.5 * kFmax;
+  RunPlan plan = test::planFromYaml(
+      "torsion_damped", pairCase("    torsion: {type: spring_dashpot_slider, stiffness: 1e-5, damping: 6.2e-10, friction: 1}\n",
+                                 fmax, -fmax / kKn, w1, w2));
+  Simulation& s = *plan.simulation;
+  const auto& p = s.particles();
+  auto relativeSpin = [&] { return p.angularVelocity[0].x() - p.angularVelocity[1].x(); };
+  // Positive peaks of the relative spin: a parabola through the three samples around each local maximum.
+  std::vector<double> peaks;
+  double before = relativeSpin(), now = before;
+  s.step();
+  now = relativeSpin();
+  while (s.time() < 2.6 * 2 * std::numbers::pi / wd) {
+    s.step();
+    const double next = relativeSpin();
+    if (now > before && now >= next && now > 0)
+      peaks.push_back(now + 0.125 * (next - before) * (next - before) / (2 * now - before - next));
+    before = now, now = next;
+  }
+  ASSERT_GE(peaks.size(), 2u);
+  const double ratio = peaks[1] / peaks[0], expected = std::exp(-gamma * 2 * std::numbers::pi / wd);
+  std::printf("[reference] torsion damping: peak ratio %.6f (expected %.6f)\n", ratio, expected);
+  EXPECT_NEAR(ratio / expected, 1, 1e-3);
+}
