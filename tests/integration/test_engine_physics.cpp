@@ -122,3 +122,21 @@ TEST(EnginePhysics, HierarchicalGridAndLinkedCellsGiveTheSameForces) {
   for (std::size_t i = 0; i < a.owned(); ++i)  // the same sums in another order: round-off only
     ASSERT_LT((a.position[i] - b.position[i]).norm(), 1e-12) << "particle " << a.id[i];
 }
+
+// A state that overflows stops the run at once, naming the particle and the step: a sphere thrown at 1.5e308 m/s
+// with a 10 s step is at infinity after one drift (10 x 1.5e308 > DBL_MAX = 1.8e308).
+TEST(EnginePhysics, ANonFiniteStateStopsTheRunNamingTheParticle) {
+  RunPlan plan = test::planFromYaml("overflow",
+                                    "simulation: {end_time: 100, time_step: 10, domain: {min: [-1, -1, -1], max: [1, 1, 1]}}\n"
+                                    "species: [{name: g, density: 2500}]\n"
+                                    "contact_laws: [{normal: {type: linear_spring_dashpot, stiffness: 1000}}]\n"
+                                    "particles: [{type: particle, species: g, radius: 0.001, position: [0, 0, 0], "
+                                    "velocity: [1.5e308, 0, 0]}]\n");
+  try {
+    plan.simulation->step();
+    FAIL() << "the step went on with a particle at infinity";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 0 has a non-finite state"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(step 1)"), std::string::npos) << e.what();
+  }
+}
