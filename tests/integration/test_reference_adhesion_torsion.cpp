@@ -157,3 +157,29 @@ TEST(ReferenceAdhesionTorsion, TorsionDashpotDampsTheTwistAtTheAnalyticRate) {
   std::printf("[reference] torsion damping: peak ratio %.6f (expected %.6f)\n", ratio, expected);
   EXPECT_NEAR(ratio / expected, 1, 1e-3);
 }
+
+// The torsion period with a single species (equal spheres, I* = I/2): the twist history must be kept for a
+// scene whose one law has a torsion spring (the pair list keeps spin history only when some law needs it).
+TEST(ReferenceAdhesionTorsion, TorsionSpringOfASingleSpeciesKeepsItsTwist) {
+  const double m = 2500 * 4.0 / 3.0 * std::numbers::pi * std::pow(kR1, 3), i = 0.4 * m * kR1 * kR1, kt = 1e-5;
+  const double period = 2 * std::numbers::pi * std::sqrt(0.5 * i / kt);
+  char text[1600];
+  std::snprintf(text, sizeof text,
+                "simulation: {end_time: 1, time_step: 5e-6, domain: {min: [-0.01, -0.01, -0.01], max: [0.01, 0.01, 0.01]}}\n"
+                "species: [{name: a, density: 2500}]\n"
+                "contact_laws:\n  - normal: {type: linear_spring_dashpot, stiffness: %g, damping: 0.1}\n"
+                "    adhesion: {type: linear_reversible, stiffness: %g, max_force: %g}\n"
+                "    torsion: {type: spring_dashpot_slider, stiffness: 1e-5, friction: 1}\n"
+                "particles:\n"
+                "  - {type: particle, species: a, radius: %g, position: [%.17g, 0, 0], angular_velocity: [5, 0, 0]}\n"
+                "  - {type: particle, species: a, radius: %g, position: [%.17g, 0, 0], angular_velocity: [-5, 0, 0]}\n",
+                kKn, kKa, 0.5 * kFmax, kR1, -kR1 + 0.25 * kFmax / kKn, kR1, kR1 - 0.25 * kFmax / kKn);
+  RunPlan plan = test::planFromYaml("torsion_one_species", text);
+  Simulation& s = *plan.simulation;
+  const auto& p = s.particles();
+  // Half a period later the relative spin has turned round: -10 rad/s, to the (w dt)^2 accuracy of the scheme.
+  while (s.time() < 0.5 * period) s.step();
+  const double relative = p.angularVelocity[0].x() - p.angularVelocity[1].x();
+  std::printf("[reference] single-species torsion: relative spin %.6f rad/s after half a period (expected -10)\n", relative);
+  EXPECT_NEAR(relative, -10, 0.01);
+}

@@ -149,3 +149,23 @@ TEST(ReferenceMovingWalls, SphereInARotatingDrumIsDraggedToTheSurfaceSpeed) {
   // Then the contact point moves with the drum's surface (Omega Rd), up to the tangential spring's swing.
   EXPECT_LT(r.largestSlipAfter, 1.1 * 3.5 * kMu * kG / e.omegaT);
 }
+
+// A turntable (a plane spinning about its normal) with a sphere at its axis spinning with it: a rigid co-rotation,
+// no relative motion at the contact, so neither torsion nor rolling resistance acts and the spin stays (it did
+// not when wall contacts took the particle's spin relative to a wall at rest).
+TEST(ReferenceMovingWalls, SphereCoRotatingWithATurntableFeelsNoResistance) {
+  const std::string text =
+      "simulation: {end_time: 1, time_step: " + std::to_string(kDt) +
+      ", gravity: [0, 0, -9.81], domain: {min: [-0.01, -0.01, -0.01], max: [0.01, 0.01, 0.01]}}\n"
+      "species: [{name: g, density: 2500}]\n" + law() +
+      "    rolling: {type: spring_dashpot_slider, stiffness: 100, friction: 0.1}\n"
+      "    torsion: {type: spring_dashpot_slider, stiffness: 1e-5, damping: 1e-9, friction: 0.1}\n" +
+      "particles:\n  - {type: particle, species: g, radius: 0.001, position: [0, 0, " + std::to_string(kR - kOverlap) +
+      "], angular_velocity: [0, 0, 20]}\n"
+      "walls:\n  - {type: plane, species: g, point: [0, 0, 0], normal: [0, 0, 1], angular_velocity: [0, 0, 20]}\n";
+  RunPlan plan = test::planFromYaml("turntable", text);
+  Simulation& s = *plan.simulation;
+  while (s.time() < 0.05) s.step();
+  EXPECT_NEAR(s.particles().angularVelocity[0].z(), 20, 1e-9);
+  EXPECT_LT(s.particles().position[0].head<2>().norm(), 1e-12);
+}

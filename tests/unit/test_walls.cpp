@@ -330,3 +330,27 @@ TEST(TriangleWall, ClosestPointAgreesWithProjectionOrNearestEdge) {
     ASSERT_NEAR(got, expected, 1e-12) << "triangle " << k;
   }
 }
+
+// The intersection's drawn surface: the unit cube's six faces, area 6 (each face's corners in cyclic order).
+TEST(IntersectionWall, SurfaceOfTheUnitCubeHasAreaSix) {
+  RunPlan plan = withWall("cube_area", "{type: intersection, species: s, faces: ["
+                                       "{point: [0, 0, 0], normal: [-1, 0, 0]}, {point: [1, 0, 0], normal: [1, 0, 0]},"
+                                       "{point: [0, 0, 0], normal: [0, -1, 0]}, {point: [0, 1, 0], normal: [0, 1, 0]},"
+                                       "{point: [0, 0, 0], normal: [0, 0, -1]}, {point: [0, 0, 1], normal: [0, 0, 1]}]}",
+                          "", "", "[-0.5, -0.5, -0.5]");
+  EXPECT_NEAR(surfaceArea(plan.simulation->walls()[0]->surface(Box{Vec3(-1, -1, -1), Vec3(2, 2, 2)})), 6, 1e-12);
+}
+
+// Up to 20 faces (the reference): a solid of exactly 20 tangent planes of the unit sphere is accepted.
+TEST(IntersectionWall, TwentyFacesAreAccepted) {
+  std::string faces;
+  char buffer[200];
+  for (int k = 0; k < 20; ++k) {  // a Fibonacci sphere of normals
+    const double z = 1 - (k + 0.5) / 10.0, r = std::sqrt(1 - z * z), phi = 2.399963229728653 * k;
+    std::snprintf(buffer, sizeof buffer, "%s{point: [%.17g, %.17g, %.17g], normal: [%.17g, %.17g, %.17g]}",
+                  k ? ", " : "", r * std::cos(phi), r * std::sin(phi), z, r * std::cos(phi), r * std::sin(phi), z);
+    faces += buffer;
+  }
+  RunPlan plan = withWall("twenty_faces", "{type: intersection, species: s, faces: [" + faces + "]}", "", "", "[0.9, 0.9, 0.9]");
+  EXPECT_EQ(plan.simulation->walls().size(), 1u);
+}
