@@ -2,6 +2,8 @@
 // periodic axes. Each test states the rule it guards; the bad-case corpus holds the messages of the CLI.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <string>
 
 #include "case_helpers.hpp"
@@ -141,4 +143,28 @@ TEST(SceneRules, IntersectionWallsAgainstAPeriodicAxis) {
                             ", " + face("0.02, 0, 0.01", "-1, 0, -1") + "]}]\n";
   const std::string message = refusal("wedge_across_axis", scene + wedge);
   EXPECT_NE(message.find("wall 1 ('intersection') crosses the periodic axis x"), std::string::npos) << message;
+}
+
+// A pair with no law of its own takes the harmonic mean of the two species' laws (springs in series, the case
+// reference): kn = 2 x 1000 x 3000 / (1000 + 3000) = 1500 N/m, seen in the duration of an undamped head-on
+// collision, pi sqrt(m*/kn) = 1.856e-4 s (1000 N/m would give 2.27e-4 s, 3000 N/m 1.31e-4 s); counted in
+// steps of t_c/186, to two steps.
+TEST(SceneRules, UnlistedPairMixesTheSpeciesLawsByTheHarmonicMean) {
+  RunPlan plan = test::planFromYaml(
+      "mixed_law",
+      "simulation: {end_time: 1, time_step: 1e-6, domain: {min: [-0.01, -0.01, -0.01], max: [0.01, 0.01, 0.01]}}\n"
+      "species: [{name: a, density: 2500}, {name: b, density: 2500}]\n"
+      "contact_laws:\n  - {species: [a, a], normal: {type: linear_spring_dashpot, stiffness: 1000}}\n"
+      "  - {species: [b, b], normal: {type: linear_spring_dashpot, stiffness: 3000}}\n"
+      "particles:\n  - {type: particle, species: a, radius: 0.001, position: [-0.00101, 0, 0], velocity: [0.1, 0, 0]}\n"
+      "  - {type: particle, species: b, radius: 0.001, position: [0.00101, 0, 0], velocity: [-0.1, 0, 0]}\n");
+  Simulation& s = *plan.simulation;
+  const auto& p = s.particles();
+  const double m = 2500 * 4.0 / 3.0 * std::numbers::pi * 1e-9, expected = std::numbers::pi * std::sqrt(0.5 * m / 1500);
+  long touching = 0;
+  while (s.time() < 1e-3) {
+    s.step();
+    if ((p.position[1] - p.position[0]).norm() < 0.002) ++touching;
+  }
+  EXPECT_NEAR(static_cast<double>(touching) * 1e-6, expected, 2e-6);
 }
