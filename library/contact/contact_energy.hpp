@@ -4,7 +4,7 @@
 // balance kinetic + potential + stored + dissipated - wall work - inserted + removed - wrapped = at start
 // is a test of the forces and the integration (docs/energy-balance.md). Only scenes that ask for it pay for it:
 // the force kernel is compiled with `NoAudit` otherwise, which adds no instruction.
-#include <cmath>
+#include <algorithm>
 
 namespace dpm {
 

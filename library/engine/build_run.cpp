@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "engine/build_run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <limits>

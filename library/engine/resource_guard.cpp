@@ -76,16 +76,14 @@ void checkResources(const std::vector<std::unique_ptr<Inserter>>& inserters, boo
   std::vector<PlannedParticles> plans;
   plans.reserve(inserters.size());
   for (const auto& inserter : inserters) {
-    plans.push_back(inserter->planned());
-    // With an outflow, run-time insertion is bounded by what can be present at once.
+    PlannedParticles planned = inserter->planned();
+    // With an outflow, run-time insertion is bounded by what can be present at once (if anything bounds it).
     if (inserter->actsDuringRun() && particlesRemovedDuringRun) {
-      if (plans.back().atOnce < 0) {
-        plans.pop_back();
-        continue;
-      }
-      plans.back().count = plans.back().atOnce;
-      plans.back().basis = plans.back().atOnceBasis;
+      if (!planned.atOnce) continue;
+      planned.count = *planned.atOnce;
+      planned.basis = planned.atOnceBasis;
     }
+    plans.push_back(std::move(planned));
     const PlannedParticles& plan = plans.back();
     if (tooMany(plan.count)) {
       refuse(plan.where, plan.count, "this insertion (" + plan.basis + ") would create");

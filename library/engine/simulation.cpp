@@ -265,7 +265,7 @@ void Simulation::computeForces() {
   resetForces(p, settings_.gravity);
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
   records_.clear();
-  tally_ = {};
+  if (settings_.energyAudit) tally_ = {};
   computePairForces();
   wallForces();
   if (settings_.energyAudit) ledger_.book(tally_);
@@ -290,10 +290,10 @@ void Simulation::wallForces() {
         c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
         c.leverJ = 0;
         const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;
+        const Vec3 wallVelocity = wall.velocityAt(contactPoint);
         // Relative to the wall's rotation: a sphere turning with a drum does not roll on it.
         c.relativeAngularVelocity = p.angularVelocity[i] - wall.angularVelocity();
-        c.relativeVelocity =
-            p.velocity[i] - wall.velocityAt(contactPoint) + c.leverI * p.angularVelocity[i].cross(c.normal);
+        c.relativeVelocity = p.velocity[i] - wallVelocity + c.leverI * p.angularVelocity[i].cross(c.normal);
         c.reducedMass = p.mass(i);
         c.reducedRadius = p.radius[i];
         ContactState& state = history_.state(ContactHistory::wallKey(p.id[i], w, contact.feature), step_);
@@ -305,8 +305,7 @@ void Simulation::wallForces() {
         if (recording_) record(p.id[i], 0, static_cast<int>(w), contactPoint, c, r.force);
         // The wall's work: its surface velocity under the contact force, its spin under the couples it exerts
         // (rolling, torsion: -torqueJ acts on the particle, torqueJ on the wall).
-        energy_.wallWork += settings_.timeStep * (r.force.dot(wall.velocityAt(contactPoint)) -
-                                                  r.torqueJ.dot(wall.angularVelocity()));
+        energy_.wallWork += settings_.timeStep * (r.force.dot(wallVelocity) - r.torqueJ.dot(wall.angularVelocity()));
         wall.force -= r.force;
         // The contact force's moment about the reference point, and the couples (rolling, torsion) that act on
         // the wall without a force (torqueJ: the wall is body j, with no lever arm).

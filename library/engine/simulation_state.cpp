@@ -37,10 +37,11 @@ void restoreParts(BinaryReader& in, const char* name, std::vector<std::unique_pt
   all.expectEnd();
 }
 
-// The energy audit's totals, in checkpoint order.
-std::array<double*, 10> auditedEnergies(ContactEnergyLedger& l) {
-  return {&l.normal, &l.adhesion, &l.tangential, &l.rolling, &l.torsion, &l.storedAtStart, &l.dissipatedNormal,
-          &l.dissipatedTangential, &l.dissipatedRolling, &l.dissipatedTorsion};
+// The energy audit's totals, in checkpoint order (pointers to const for a const ledger).
+template <class Ledger>
+auto auditedEnergies(Ledger& l) {
+  return std::array{&l.normal, &l.adhesion, &l.tangential, &l.rolling, &l.torsion, &l.storedAtStart,
+                    &l.dissipatedNormal, &l.dissipatedTangential, &l.dissipatedRolling, &l.dissipatedTorsion};
 }
 
 }  // namespace
@@ -81,8 +82,7 @@ void Simulation::saveState(BinaryWriter& out) const {
   saveParts(out, "boundaries", runBoundaries_);
   if (settings_.energyAudit) {  // the same case writes and reads it
     BinaryWriter audit;
-    ContactEnergyLedger ledger = ledger_;
-    for (const double* e : auditedEnergies(ledger)) audit.put(*e);
+    for (const double* e : auditedEnergies(ledger_)) audit.put(*e);
     audit.put<std::uint8_t>(ledger_.started);
     out.putSection("energy_audit", audit);
   }

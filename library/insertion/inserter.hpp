@@ -1,6 +1,7 @@
 #pragma once
 // Inserters create particles: before the first step (insert), during the run (duringRun), or both.
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -21,9 +22,9 @@ struct PlannedParticles {
   double count = 0;       // an estimate from above; may be huge or infinite for a case that asks too much
   SourceLocation where;   // the key that sets it
   std::string basis;      // how it was estimated, for the message ("lattice sites", "rate x duration")
-  // The most present at once when an outflow removes particles during the run (a region's capacity for
-  // insertion at a rate); negative: the same as `count`.
-  double atOnce = -1;
+  // For run-time insertion with an outflow (which removes particles, so `count` is not what is present at once):
+  // the most present at once, and how it was estimated (a region's capacity). None: no bound is known.
+  std::optional<double> atOnce;
   std::string atOnceBasis;
 };
 

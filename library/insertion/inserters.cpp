@@ -319,7 +319,7 @@ class RateBoxInserter final : public Inserter {
         rate_(massRate_ ? p.function("mass_rate") : p.function("rate")), start_(p.real("start")),
         stop_(p.has("stop") ? p.real("stop") : context.endTime), attempts_(p.integer("max_attempts")),
         topology_(context.topology), domain_(context.domain), endTime_(context.endTime),
-        rateWhere_(p.whereOf(massRate_ ? "mass_rate" : "rate")) {}
+        rateWhere_(p.whereOf(massRate_ ? "mass_rate" : "rate")), mostOwed_(mostOwed()) {}
 
   // The rate integrated over the insertion window (midpoint rule); a mass rate is divided by the mean mass
   // of a particle, from radii and species drawn with a fixed seed (the case's random stream is not touched).
@@ -353,9 +353,9 @@ class RateBoxInserter final : public Inserter {
     if (t + dt <= start_ || t >= stop_) return 0;
     // What is owed never exceeds what the region can hold: a huge rate fills the region, it does not build up
     // a debt that later steps (with an outflow emptying the region) would pay without end.
-    owed_ = std::min(owed_ + std::max(0.0, rate_(t + 0.5 * dt)) * dt, mostOwed());
+    owed_ = std::min(owed_ + std::max(0.0, rate_(t + 0.5 * dt)) * dt, mostOwed_);
     std::size_t added = 0;
-    std::optional<PlacedParticles> placed;  // built at the first trial of the step
+    FreeSpotSearch search{particles, std::nullopt, 0};
     for (;;) {
       if (nextRadius_ < 0) {
         nextRadius_ = common_.radius->sample(rng);
@@ -364,11 +364,11 @@ class RateBoxInserter final : public Inserter {
       const double density = common_.densities[nextKind_];
       const double need = massRate_ ? density * 4.0 / 3.0 * std::numbers::pi * std::pow(nextRadius_, 3) : 1.0;
       if (owed_ < need) break;
-      if (!placed) placed.emplace(particles, common_.radius->largest(), topology_, domain_);
       Vec3 x;
-      if (!findFreeSpot(*placed, nextRadius_, rng, x)) break;  // full for now
-      placed->add(particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density,
-                                     common_.species[nextKind_]));
+      if (!findFreeSpot(search, nextRadius_, rng, x)) break;  // full for now
+      const std::size_t i = particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density,
+                                               common_.species[nextKind_]);
+      if (search.grid) search.grid->add(i);
       owed_ -= need;
       nextRadius_ = -1;
       ++added;
@@ -389,10 +389,29 @@ class RateBoxInserter final : public Inserter {
   }
 
  private:
-  bool findFreeSpot(const PlacedParticles& placed, double r, std::mt19937_64& rng, Vec3& x) const {
+  // One step's search for free spots. A trial costs O(N) by brute force; the cell grid costs O(N) to build and
+  // O(1) a trial. A steady pour places a few particles a step, so the first trials of a step are brute force and
+  // the grid is built only once a step has made kBruteForceTrials of them (a region filling up). Both say the
+  // same for every trial, so the particles placed do not depend on which one answered.
+  static constexpr long long kBruteForceTrials = 32;
+  struct FreeSpotSearch {
+    const ParticleStore& particles;
+    std::optional<PlacedParticles> grid;
+    long long trials;
+  };
+  bool isFree(FreeSpotSearch& search, const Vec3& x, double r) const {
+    if (!search.grid && ++search.trials > kBruteForceTrials)
+      search.grid.emplace(search.particles, common_.radius->largest(), topology_, domain_);
+    if (search.grid) return search.grid->isFree(x, r);
+    const ParticleStore& p = search.particles;
+    for (std::size_t q = 0; q < p.owned(); ++q)
+      if (separation(x, p.position[q], topology_, domain_).norm() < r + p.radius[q]) return false;
+    return true;
+  }
+  bool findFreeSpot(FreeSpotSearch& search, double r, std::mt19937_64& rng, Vec3& x) const {
     for (long long attempt = 0; attempt < attempts_; ++attempt) {
       x = randomCentre(region_, r, topology_, rng);
-      if (placed.isFree(x, r)) return true;
+      if (isFree(search, x, r)) return true;
     }
     return false;
   }
@@ -418,6 +437,7 @@ class RateBoxInserter final : public Inserter {
   Box domain_;
   double endTime_;
   SourceLocation rateWhere_;
+  double mostOwed_;  // mostOwed(), fixed by the case
   double owed_ = 0;
   double nextRadius_ = -1;
   std::size_t nextKind_ = 0;

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
-
 #include <string>
 
 #include "case_helpers.hpp"

@@ -256,9 +256,10 @@ double surfaceArea(const SurfaceMesh& mesh) {
   for (const auto& polygon : mesh.polygons) {
     Vec3 sum = Vec3::Zero();
     for (std::size_t k = 0; k < polygon.size(); ++k) {
-      const int a = polygon[k], b = polygon[(k + 1) % polygon.size()];
-      EXPECT_TRUE(a >= 0 && a < static_cast<int>(mesh.points.size()) && b >= 0 && b < static_cast<int>(mesh.points.size()));
-      if (a < 0 || b < 0 || a >= static_cast<int>(mesh.points.size()) || b >= static_cast<int>(mesh.points.size())) return -1;
+      const int a = polygon[k], b = polygon[(k + 1) % polygon.size()], n = static_cast<int>(mesh.points.size());
+      const bool indicesValid = a >= 0 && a < n && b >= 0 && b < n;
+      EXPECT_TRUE(indicesValid) << "polygon index " << a << " or " << b << " of " << n << " points";
+      if (!indicesValid) return -1;
       sum += mesh.points[static_cast<std::size_t>(a)].cross(mesh.points[static_cast<std::size_t>(b)]);
     }
     area += 0.5 * sum.norm();
