@@ -17,14 +17,20 @@ inline constexpr int kRunFailed = 1;
 inline constexpr int kInvalidCase = 2;
 inline constexpr int kUsage = 64;
 
+// What `run` and `resume` share: how long this session goes on, what it reports, what it may use.
+struct SessionOptions {
+  long maxSteps = -1;               // --steps
+  bool forceProgress = false;       // --progress: the live line even when stderr is not a terminal
+  double progressLogSeconds = 60;   // --progress-every: a progress line on stdout when it is not a terminal
+  BuildLimits limits;               // --max-memory
+};
+
 struct RunArguments {
   std::string casePath;
   std::string outputFolder;  // empty: ./<name>_output
   bool overwrite = false;
-  long maxSteps = -1;
-  bool forceProgress = false;
   std::string restartFrom;   // a checkpoint file: continue from it (the case may change only safe keys)
-  BuildLimits limits;        // --max-memory
+  SessionOptions session;
 };
 
 // Prints every diagnostic as file:line:col: error: ...; returns kInvalidCase.
@@ -32,7 +38,7 @@ int reportCaseError(const CaseError& e);
 
 int runCommand(const RunArguments& args);
 // Continues the run in `folder` from its newest readable checkpoint, with the case stored in it.
-int resumeCommand(const std::string& folder, long maxSteps, bool forceProgress, const BuildLimits& limits);
+int resumeCommand(const std::string& folder, const SessionOptions& session);
 // Prints what a checkpoint holds (JSON), including a digest of the simulation state.
 int inspectCommand(const std::string& checkpoint);
 int checkCommand(const std::vector<std::string>& cases, const BuildLimits& limits);

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <mpi.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -29,9 +30,13 @@ int dispatch(int argc, char** argv) {
   runCmd->add_option("case", run.casePath, "case file (.yaml or .xml)")->required();
   runCmd->add_option("-o,--output", run.outputFolder, "output folder (default: ./<name>_output)");
   runCmd->add_flag("--overwrite", run.overwrite, "replace an existing output folder");
-  runCmd->add_option("--steps", run.maxSteps,
+  runCmd->add_option("--steps", run.session.maxSteps,
                      "stop when the run's step count reaches this, with a checkpoint ('dpmapp resume' goes on)");
-  runCmd->add_flag("--progress", run.forceProgress, "show progress even when stderr is not a terminal");
+  runCmd->add_flag("--progress", run.session.forceProgress, "show progress even when stderr is not a terminal");
+  const std::string progressEveryHelp =
+      "when stdout is not a terminal (a log file), print a progress line this often, in seconds (default 60; 0: never)";
+  runCmd->add_option("--progress-every", run.session.progressLogSeconds, progressEveryHelp)
+      ->check(CLI::NonNegativeNumber);
   std::string maxMemory;
   const std::string maxMemoryHelp =
       "refuse a case whose particles would need more memory than this (e.g. 2GB, 512MiB; default: the machine's)";
@@ -42,12 +47,12 @@ int dispatch(int argc, char** argv) {
       ->check(CLI::ExistingFile);
 
   std::string resumeFolder;
-  long resumeSteps = -1;
-  bool resumeProgress = false;
+  dpm::app::SessionOptions resume;
   auto* resumeCmd = cli.add_subcommand("resume", "continue a stopped run from its newest checkpoint, with its own case");
   resumeCmd->add_option("folder", resumeFolder, "the run folder")->required()->check(CLI::ExistingDirectory);
-  resumeCmd->add_option("--steps", resumeSteps, "stop again when the run's step count (from its start) reaches this");
-  resumeCmd->add_flag("--progress", resumeProgress, "show progress even when stderr is not a terminal");
+  resumeCmd->add_option("--steps", resume.maxSteps, "stop again when the run's step count (from its start) reaches this");
+  resumeCmd->add_flag("--progress", resume.forceProgress, "show progress even when stderr is not a terminal");
+  resumeCmd->add_option("--progress-every", resume.progressLogSeconds, progressEveryHelp)->check(CLI::NonNegativeNumber);
   resumeCmd->add_option("--max-memory", maxMemory, maxMemoryHelp);
 
   std::string inspectFile;
@@ -89,9 +94,10 @@ int dispatch(int argc, char** argv) {
     }
     limits.maxMemoryBytes = *bytes;
   }
-  run.limits = limits;
+  run.session.limits = limits;
+  resume.limits = limits;
   if (*runCmd) return runCommand(run);
-  if (*resumeCmd) return resumeCommand(resumeFolder, resumeSteps, resumeProgress, limits);
+  if (*resumeCmd) return resumeCommand(resumeFolder, resume);
   if (*inspectCmd) return inspectCommand(inspectFile);
   if (*checkCmd) return checkCommand(checkCases, limits);
   if (*schemaCmd) return schemaCommand();
@@ -113,6 +119,9 @@ bool startedByMpiLauncher() {
 }
 
 int main(int argc, char** argv) {
+  // Line-buffered even into a file: a batch job's log shows the build summary before the first step, not
+  // at exit.
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   const bool mpi = startedByMpiLauncher();
   if (mpi) MPI_Init(&argc, &argv);
   int ranks = 1;

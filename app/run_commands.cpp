@@ -18,6 +18,7 @@
 #include "engine/run_summary.hpp"
 #include "io/atomic_file.hpp"
 #include "io/binary_stream.hpp"
+#include "io/run_folder_lock.hpp"
 #include "params/effective_case.hpp"
 #include "registry/catalog.hpp"
 
@@ -51,6 +52,34 @@ void installStopHandlers() {
 void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source) {
   writeFileAtomically(folder / ("case." + source.format), source.text);
   writeFileAtomically(folder / "run.yaml", effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path));
+}
+
+// The run folder's lock, or a message naming who holds it (and nothing).
+std::optional<RunFolderLock> lockRunFolder(const fs::path& folder) {
+  std::string holder;
+  auto lock = RunFolderLock::tryAcquire(folder, holder);
+  if (!lock)
+    fmt::print(stderr,
+               "error: the run folder '{}' is in use by {}; one run per folder at a time: wait for it to end, or stop "
+               "it (SIGINT or SIGTERM write a checkpoint) and then 'dpmapp resume {}'\n",
+               folder.string(), holder, folder.string());
+  return lock;
+}
+
+// Empties a run folder for --overwrite, all but the lock this process holds on it.
+void removeContentsExceptLock(const fs::path& folder) {
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().filename() != RunFolderLock::kFileName) fs::remove_all(entry.path());
+}
+
+// The session's part of the run options: the stop, the progress reports, the baseline memory.
+RunOptions sessionRunOptions(const SessionOptions& session, double baselineMemoryBytes) {
+  RunOptions options;
+  options.maxSteps = session.maxSteps;
+  options.progress.live = session.forceProgress || ::isatty(STDERR_FILENO);
+  options.progress.logEverySeconds = ::isatty(STDOUT_FILENO) ? 0 : session.progressLogSeconds;
+  options.baselineMemoryBytes = baselineMemoryBytes;
+  return options;
 }
 
 int execute(RunPlan& plan, const fs::path& folder, RunOptions& options, const std::string& what) {
@@ -114,15 +143,14 @@ int restart(const RunArguments& args, double baselineMemoryBytes) {
                folder.string());
     return kUsage;
   }
+  const auto lock = lockRunFolder(folder);
+  if (!lock) return kUsage;
   const LoadedCase loaded = loadCase(args.casePath);
   checkRestartCompatible(loaded, checkpoint);
-  RunPlan plan = buildRun(loaded, args.limits);
-  RunOptions options;
-  options.progress = args.forceProgress || ::isatty(STDERR_FILENO);
-  options.maxSteps = args.maxSteps;
+  RunPlan plan = buildRun(loaded, args.session.limits);
+  RunOptions options = sessionRunOptions(args.session, baselineMemoryBytes);
   options.restart = &checkpoint;
   options.source = CaseSource::read(args.casePath);
-  options.baselineMemoryBytes = baselineMemoryBytes;
   recordCase(folder, loaded, options.source);
   return execute(plan, folder, options,
                  fmt::format("continuing from t = {:.6g} s (step {}) of", checkpoint.time, checkpoint.step));
@@ -135,32 +163,34 @@ int runCommand(const RunArguments& args) {
     const double baseline = residentMemoryBytes();
     if (!args.restartFrom.empty()) return restart(args, baseline);
     const LoadedCase loaded = loadCase(args.casePath);
-    RunPlan plan = buildRun(loaded, args.limits);
+    RunPlan plan = buildRun(loaded, args.session.limits);
     const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
-    if (fs::exists(folder) && !fs::is_empty(folder)) {
+    const bool replace = fs::exists(folder) && !fs::is_empty(folder);
+    if (replace) {
       if (!args.overwrite) {
         fmt::print(stderr, "error: the output folder '{}' exists and is not empty; use --overwrite to replace it, "
                            "--output to choose another, or 'dpmapp resume {}' to continue its run\n",
                    folder.string(), folder.string());
         return kUsage;
       }
-      fs::remove_all(folder);
     }
     fs::create_directories(folder);
-    RunOptions options;
-    options.progress = args.forceProgress || ::isatty(STDERR_FILENO);
-    options.maxSteps = args.maxSteps;
+    const auto lock = lockRunFolder(folder);  // before anything is replaced: the folder may be running
+    if (!lock) return kUsage;
+    if (replace) removeContentsExceptLock(folder);
+    RunOptions options = sessionRunOptions(args.session, baseline);
     options.source = CaseSource::read(args.casePath);
-    options.baselineMemoryBytes = baseline;
     recordCase(folder, loaded, options.source);
     return execute(plan, folder, options, "running");
   });
 }
 
-int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgress, const BuildLimits& limits) {
+int resumeCommand(const std::string& folderName, const SessionOptions& session) {
   return guarded([&] {
     const double baseline = residentMemoryBytes();
     const fs::path folder = fs::absolute(folderName).lexically_normal();
+    const auto lock = lockRunFolder(folder);
+    if (!lock) return kUsage;
     const auto candidates = listCheckpoints(folder);
     if (candidates.empty()) {
       fmt::print(stderr, "error: no checkpoint in '{}' (looked for checkpoints/checkpoint_*.dpmckpt)\n",
@@ -182,15 +212,19 @@ int resumeCommand(const std::string& folderName, long maxSteps, bool forceProgre
                  checkpointFolder(folder).string());
       return kInvalidCase;
     }
+    const RunHistory record = RunHistory::fromJson(checkpoint->runRecord);
+    if (!record.segments().empty() && record.segments().back().ended == "end") {
+      fmt::print("dpmapp: the run in {} is complete (t = {:.6g} s, step {}): nothing to resume; to run it longer, "
+                 "'dpmapp run CASE --restart {}' with a later end_time\n",
+                 folder.string(), checkpoint->time, checkpoint->step, candidates.front().string());
+      return kOk;
+    }
     const LoadedCase loaded = loadCaseText(checkpoint->caseText, checkpoint->casePath,
                                            checkpoint->caseFormat == "xml" ? CaseFormat::Xml : CaseFormat::Yaml);
-    RunPlan plan = buildRun(loaded, limits);
-    RunOptions options;
-    options.progress = forceProgress || ::isatty(STDERR_FILENO);
-    options.maxSteps = maxSteps;
+    RunPlan plan = buildRun(loaded, session.limits);
+    RunOptions options = sessionRunOptions(session, baseline);
     options.restart = &*checkpoint;
     options.source = {checkpoint->casePath, checkpoint->caseFormat, checkpoint->caseText};
-    options.baselineMemoryBytes = baseline;
     return execute(plan, folder, options,
                    fmt::format("resuming from t = {:.6g} s (step {}) of", checkpoint->time, checkpoint->step));
   });

@@ -94,3 +94,8 @@ add_test(NAME test_tmp_reset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.s
 add_test(NAME test_tmp_clean COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.sh check ${DPM_TEST_TMPDIR})
 set_tests_properties(test_tmp_reset PROPERTIES FIXTURES_SETUP test_tmp TIMEOUT 60)
 set_tests_properties(test_tmp_clean PROPERTIES FIXTURES_CLEANUP test_tmp TIMEOUT 60)
+
+# One run per folder (the lock), the cost of a draining run, progress after a restart, batch logs.
+add_test(NAME run_sessions
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sessions.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(run_sessions PROPERTIES LABELS "cli" TIMEOUT 600)

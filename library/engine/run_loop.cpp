@@ -47,7 +47,7 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   std::filesystem::path superseded;
   if (options.restart && !history.segments().empty() && history.segments().back().offSchedule)
     superseded = checkpointFileFor(folder, sim.steps());
-  history.beginSegment(sim.time(), sim.steps(), options.restart ? "restart" : "start");
+  history.beginSegment(sim.time(), sim.steps(), options.restart ? "restart" : "start", sim.particles().owned());
 
   CheckpointPolicy& policy = plan.checkpoints;
   if (policy.trigger) policy.trigger->due(sim.time(), sim.steps(), dt);  // events up to now are done
@@ -74,13 +74,14 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   };
 
   if (!options.restart) writeDue();
-  Progress progress(options.progress, sim.settings().endTime);
+  Progress progress(options.progress, sim.time(), sim.settings().endTime);
   report.stoppedAtStepLimit = atStepLimit();  // e.g. resume --steps at or below the checkpoint's step
   while (!report.stoppedAtStepLimit && !atEnd(sim.time())) {
     recordIfNeeded(sim.time() + dt, sim.steps() + 1);
     sim.step();
     writeDue();
-    progress.update(sim.time(), sim.steps(), sim.particles().owned());
+    history.countStep(sim.particles().owned());
+    progress.update(sim.time(), sim.steps(), history.segments().back().particleSteps);
     if (options.stopRequest && *options.stopRequest) {
       report.stoppedBySignal = *options.stopRequest;
       checkpoint("signal", offSchedule());
@@ -108,9 +109,8 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   report.wallSeconds = secondsSince(start);
   report.steps = sim.steps();
   report.particles = sim.particles().owned();
-  const long stepsNow = sim.steps() - history.segmentStartStep();
-  report.particleStepsPerSecond =
-      report.wallSeconds > 0 ? static_cast<double>(stepsNow) * static_cast<double>(report.particles) / report.wallSeconds : 0;
+  const double particleStepsNow = history.segments().back().particleSteps;
+  report.particleStepsPerSecond = report.wallSeconds > 0 ? particleStepsNow / report.wallSeconds : 0;
   if (complete)
     for (auto& stage : plan.stages)
       for (auto& f : stage->run(sim, folder)) report.files.push_back(f);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/build_run.hpp"
+#include "engine/progress.hpp"
 
 namespace dpm {
 
@@ -22,7 +23,7 @@ struct RunReport {
 };
 
 struct RunOptions {
-  bool progress = false;
+  ProgressOptions progress;
   // Stop when the run's step count (from its start, not the restart's) reaches this, -1 = run to end_time.
   // A planned stop: a checkpoint, the outputs left open (no final snapshot), no stages, status "stopped".
   long maxSteps = -1;

@@ -31,7 +31,9 @@ RunHistory RunHistory::fromJson(const std::string& text) {
       h.segments_.push_back({s.at("began").get<std::string>(), s.at("start_time").get<double>(),
                              s.at("end_time").get<double>(), s.at("start_step").get<long>(),
                              s.at("end_step").get<long>(), s.at("wall_seconds").get<double>(),
-                             s.at("ended").get<std::string>(), s.value("off_schedule_checkpoint", false)});
+                             s.at("ended").get<std::string>(), s.value("off_schedule_checkpoint", false),
+                             s.value("particle_steps", 0.0), s.value("peak_particles", std::size_t{0}),
+                             s.contains("particle_steps")});
   } catch (const json::exception& e) {
     throw FormatError(std::string("the run record in the checkpoint cannot be read: ") + e.what());
   }
@@ -43,15 +45,16 @@ std::string RunHistory::toJson() const {
   for (const auto& s : segments_) {
     json segment = {{"began", s.began},        {"start_time", s.startTime},     {"end_time", s.endTime},
                     {"start_step", s.startStep}, {"end_step", s.endStep},       {"wall_seconds", s.wallSeconds},
-                    {"ended", s.ended}};
+                    {"ended", s.ended},          {"particle_steps", s.particleSteps},
+                    {"peak_particles", s.peakParticles}};
     if (s.offSchedule) segment["off_schedule_checkpoint"] = true;  // only then: older records lack it
     segments.push_back(std::move(segment));
   }
   return json{{"segments", segments}}.dump();
 }
 
-void RunHistory::beginSegment(double time, long step, const std::string& how) {
-  segments_.push_back({how, time, time, step, step, 0, "", false});
+void RunHistory::beginSegment(double time, long step, const std::string& how, std::size_t particles) {
+  segments_.push_back({how, time, time, step, step, 0, "", false, 0, particles, true});
 }
 
 void RunHistory::endSegment(double time, long step, double wallSeconds, const std::string& why, bool offSchedule) {
@@ -70,6 +73,14 @@ void RunHistory::reopenSegment() {
   segments_.back().offSchedule = false;
 }
 
+double RunHistory::totalParticleSteps(std::size_t particlesNow) const {
+  double total = 0;
+  for (const auto& s : segments_)
+    total += s.particleStepsKnown ? s.particleSteps
+                                  : static_cast<double>(s.endStep - s.startStep) * static_cast<double>(particlesNow);
+  return total;
+}
+
 double RunHistory::totalWallSeconds() const {
   double total = 0;
   for (const auto& s : segments_) total += s.wallSeconds;
@@ -83,7 +94,11 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
   long steps = 0;
   for (const auto& s : history.segments()) steps += s.endStep - s.startStep;
   const double wall = history.totalWallSeconds();
-  const double n = static_cast<double>(sim.particles().owned());
+  const double particleSteps = history.totalParticleSteps(sim.particles().owned());
+  // Memory is this process's (peak resident size), so it is set against the most particles this process
+  // held: after a restart, those of the last segment.
+  const std::size_t peakParticles = history.segments().empty() ? sim.particles().owned()
+                                                                : history.segments().back().peakParticles;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double peakBytes = 1024.0 * static_cast<double>(usage.ru_maxrss);  // Linux reports kB
@@ -100,10 +115,12 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
         {"potential_now", sim.potentialEnergy()}, {"work_by_walls", e.wallWork}, {"brought_by_insertion", e.inserted},
         {"carried_out_by_removal", e.removed}, {"periodic_wrapping", e.wrapped},
         {"dissipated_or_stored_in_contacts", e.dissipated()}}},
-      {"cost", {{"wall_seconds", wall}, {"steps_timed", steps},
-                {"particle_steps_per_second", wall > 0 ? static_cast<double>(steps) * n / wall : 0.0},
+      {"cost", {{"wall_seconds", wall}, {"steps_timed", steps}, {"particle_steps", particleSteps},
+                {"particle_steps_per_second", wall > 0 ? particleSteps / wall : 0.0},
                 {"peak_memory_bytes", peakBytes}, {"memory_before_case_bytes", baselineMemoryBytes},
-                {"run_memory_bytes_per_particle", n > 0 ? (peakBytes - baselineMemoryBytes) / n : 0.0}}},
+                {"peak_particles_of_this_process", peakParticles},
+                {"run_memory_bytes_per_particle",
+                 peakParticles > 0 ? (peakBytes - baselineMemoryBytes) / static_cast<double>(peakParticles) : 0.0}}},
       {"segments", json::parse(history.toJson())["segments"]}};
   if (sim.settings().energyAudit) {  // asked for by an energy_balance output
     const ContactEnergyLedger& c = sim.contactEnergy();

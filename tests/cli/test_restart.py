@@ -222,9 +222,10 @@ ALL_OUTPUTS = """outputs:
 
 # What summary.json may differ in between a run that stopped and went on and one that never stopped: the
 # cost of the run is measured (wall clock, and the memory of each process: peak resident memory and the
-# executable's own before the case). "segments" is the record of the stops themselves, checked apart.
+# executable's own before the case, and the most particles that process held). "segments" is the record of
+# the stops themselves, checked apart. The particle-steps summed over the segments are not measured: equal.
 SUMMARY_MEASURED = ("wall_seconds", "particle_steps_per_second", "peak_memory_bytes", "memory_before_case_bytes",
-                    "run_memory_bytes_per_particle")
+                    "run_memory_bytes_per_particle", "peak_particles_of_this_process")
 
 
 def all_outputs_case(folder, end_time=None):
