@@ -5,6 +5,7 @@
 // (negative within the adhesion range); velocities and angular velocities are those of the two bodies
 // (a wall has its surface velocity and no spin); the lever arms are from each centre to the contact point.
 // Returns the force on i (j gets minus it) and the torques on i and j.
+#include <algorithm>
 #include <cmath>
 
 #include "contact/contact_energy.hpp"
@@ -129,10 +130,11 @@ template <class Slots = AnySlots, class Audit = NoAudit>
     if (Slots::normal(law) == NormalModel::LinearSpringDashpot) {
       const double k = law.perReducedMass ? law.normalStiffness * c.reducedMass : law.normalStiffness;
       const double g = law.perReducedMass ? law.normalDamping * c.reducedMass : law.normalDamping;
-      fn = k * c.overlap + g * overlapRate;
-      if constexpr (Audit::kOn) {
-        audit.tally->normalStored += audit.weight * 0.5 * k * c.overlap * c.overlap;
-        audit.tally->normalLost += audit.weight * g * overlapRate * overlapRate * dt;
+      const double elastic = k * c.overlap;
+      fn = std::max(elastic + g * overlapRate, law.normalForceFloor);
+      if constexpr (Audit::kOn) {  // the dashpot's power, or what the clamp takes of the spring's
+        audit.tally->normalStored += audit.weight * 0.5 * elastic * c.overlap;
+        audit.tally->normalLost += audit.weight * (fn - elastic) * overlapRate * dt;
       }
     } else {
       const double root = std::sqrt(c.reducedRadius * c.overlap);
@@ -140,11 +142,12 @@ template <class Slots = AnySlots, class Audit = NoAudit>
       // Tsuji's fit alpha(e) belongs to eta = alpha sqrt(m* K sqrt(overlap)) with K = (8/3) E* sqrt(R*), i.e.
       // (4/3) kn; with kn itself the measured restitution comes out 0.05 too high (validation/hertz_chung_ooi).
       const double eta = law.tsujiAlpha * std::sqrt(4.0 / 3.0 * c.reducedMass * kn);
-      fn = (2.0 / 3.0) * kn * c.overlap + eta * overlapRate;
+      const double elastic = (2.0 / 3.0) * kn * c.overlap;
+      fn = std::max(elastic + eta * overlapRate, law.normalForceFloor);
       if constexpr (Audit::kOn) {  // Hertz's potential (8/15) E* sqrt(R*) d^(5/2), from the law's modulus
         audit.tally->normalStored += audit.weight * (8.0 / 15.0) * law.effectiveModulus * std::sqrt(c.reducedRadius) *
                                      c.overlap * c.overlap * std::sqrt(c.overlap);
-        audit.tally->normalLost += audit.weight * eta * overlapRate * overlapRate * dt;
+        audit.tally->normalLost += audit.weight * (fn - elastic) * overlapRate * dt;
       }
     }
     if (Slots::tangential(law) == TangentialModel::LinearCoulomb) kTangent = law.tangentialStiffness;

@@ -1,5 +1,6 @@
 #include "contact/contact_table.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -43,6 +44,7 @@ std::optional<PairLaw> mix(const PairLaw& a, const PairLaw& b) {
         &PairLaw::rollingRegularisation, &PairLaw::torsionStiffness, &PairLaw::torsionDamping,
         &PairLaw::torsionFriction, &PairLaw::adhesionStiffness, &PairLaw::adhesionForce})
     m.*field = harmonic(a.*field, b.*field);
+  m.normalForceFloor = std::max(a.normalForceFloor, b.normalForceFloor);  // clamped if either law clamps
   return m;
 }
 

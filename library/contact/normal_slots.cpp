@@ -1,6 +1,7 @@
 // Normal slots: 'linear_spring_dashpot' (given as stiffness and damping, or as restitution and contact
 // duration) and 'hertz' (elastic Hertz with Tsuji's damping, which makes restitution speed-independent).
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "contact/slots.hpp"
@@ -10,9 +11,15 @@
 namespace dpm {
 namespace {
 
+// clamp_tensile: the normal force never pulls (a floor of 0 instead of none).
+double normalForceFloor(const Params& p) {
+  return p.boolean("clamp_tensile") ? 0.0 : -std::numeric_limits<double>::infinity();
+}
+
 struct LinearSpringDashpot final : NormalSlot {
   PairLaw law;
   explicit LinearSpringDashpot(const Params& p) {
+    law.normalForceFloor = normalForceFloor(p);
     const bool direct = p.has("stiffness"), physical = p.has("restitution") || p.has("contact_duration");
     if (direct == physical)
       throw CaseError(p.where, "give either 'stiffness' (and 'damping') or 'restitution' and 'contact_duration'");
@@ -37,6 +44,7 @@ struct LinearSpringDashpot final : NormalSlot {
     out.normalStiffness = law.normalStiffness;
     out.normalDamping = law.normalDamping;
     out.perReducedMass = law.perReducedMass;
+    out.normalForceFloor = law.normalForceFloor;
   }
 };
 
@@ -53,19 +61,30 @@ double tsujiAlpha(double e) {
 }
 
 struct Hertz final : NormalSlot {
-  double restitution, designSpeed;
+  double restitution, designSpeed, floor;
   SourceLocation where;
   explicit Hertz(const Params& p)
-      : restitution(p.real("restitution")), designSpeed(p.real("design_speed")), where(p.where) {}
+      : restitution(p.real("restitution")), designSpeed(p.real("design_speed")), floor(normalForceFloor(p)),
+        where(p.where) {}
   void configure(PairLaw& out, const Species& a, const Species& b) const override {
     out.normal = NormalModel::Hertz;
     out.effectiveModulus = effectiveModulus(a, b, where, "Hertz");
     out.tsujiAlpha = tsujiAlpha(restitution);
     out.designSpeed = designSpeed;
+    out.normalForceFloor = floor;
   }
 };
 
 }  // namespace
+
+// Both normal laws: a dashpot pulls the surfaces together at the end of a contact (the overlap still positive,
+// closing fast enough that g d' < -k d), which shows as a negative wall load; clamping stops it.
+void declareClampTensile(Spec& s) {
+  s.boolean("clamp_tensile",
+            "never let the normal force pull: it is max(0, elastic + dissipative), so a contact ends when the force "
+            "reaches zero (Schwager & Poeschel 2007, 'delayed recovery'); raises the restitution of a damped contact")
+      .byDefault("false");
+}
 
 void registerNormalSlots(Catalog& catalog) {
   catalog.kind("normal_force", "normal contact force between two surfaces (a contact-law slot)");
@@ -83,6 +102,7 @@ void registerNormalSlots(Catalog& catalog) {
     s.real("contact_duration", Dimension::Time(), "duration t_c of a binary collision (with 'restitution')")
         .optional()
         .in(Range::positive());
+    declareClampTensile(s);
     Factory<NormalSlot>::add(catalog, "normal_force", std::move(s), [](const Params& p, BuildContext&) {
       return std::make_unique<LinearSpringDashpot>(p);
     });
@@ -96,6 +116,7 @@ void registerNormalSlots(Catalog& catalog) {
            "largest impact speed expected; sets the contact duration behind the default time step")
         .byDefault("1")
         .in(Range::positive());
+    declareClampTensile(s);
     Factory<NormalSlot>::add(catalog, "normal_force", std::move(s), [](const Params& p, BuildContext&) {
       return std::make_unique<Hertz>(p);
     });

@@ -3,6 +3,7 @@
 // kernel needs. One PairLaw per species pair; each slot kind is an enum the kernel switches on, so an
 // unused slot costs one predictable branch and no virtual call.
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace dpm {
@@ -24,6 +25,9 @@ struct PairLaw {
   double effectiveModulus = 0;  // E* [Pa]
   double tsujiAlpha = 0;        // alpha(e)
   double designSpeed = 1;       // impact speed that sets the default time step [m/s]
+  // The least normal force (elastic + dissipative): -infinity lets the dashpot pull at the end of a contact, as
+  // the plain law does; 0 (clamp_tensile) never attracts. A floor rather than a flag: one branch-free max.
+  double normalForceFloor = -std::numeric_limits<double>::infinity();
 
   // Tangential: a spring (stiffness kt, or Mindlin's 8 G* sqrt(R* d)) limited by Coulomb friction mu.
   TangentialModel tangential = TangentialModel::None;

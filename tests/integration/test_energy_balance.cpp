@@ -80,6 +80,37 @@ TEST(EnergyBalance, LinearHeadOnCollisionDissipatesOneMinusESquared) {
   EXPECT_LT(std::abs(balanceError(s)), M_PI * dt / tc * impact);
 }
 
+// The same collision with clamp_tensile: the dashpot's work and, after the force reaches zero with the overlap
+// still positive, the spring energy the clamp takes, against (1 - e*^2) m* v^2 / 2 with the clamped restitution
+// e* of Schwager & Poeschel (Granular Matter 9, 2007; test_reference_collisions.cpp derives it).
+TEST(EnergyBalance, ClampedLinearCollisionDissipatesOneMinusTheClampedRestitutionSquared) {
+  const double r1 = 1e-3, r2 = 2e-3, v = 0.1, kn = 1000, gn = 0.01;
+  const double m1 = sphereMass(r1), m2 = sphereMass(r2), reduced = m1 * m2 / (m1 + m2);
+  const double eta = gn / (2 * reduced), omega = std::sqrt(kn / reduced - eta * eta);
+  const double wt = M_PI - std::atan(2 * eta * omega / (omega * omega - eta * eta));
+  const double e = std::exp(-eta * wt / omega) * (-std::cos(wt) + eta / omega * std::sin(wt));
+  const double tc = M_PI / omega, dt = tc / 400;
+  const std::string text = "simulation: {end_time: 1, time_step: " + std::to_string(dt) +
+                           ", domain: {min: [-0.01, -0.01, -0.01], max: [0.02, 0.01, 0.01]}}\n"
+                           "species: [{name: g, density: 2500}]\n"
+                           "contact_laws:\n  - normal: {type: linear_spring_dashpot, stiffness: 1000, damping: 0.01, "
+                           "clamp_tensile: true}\n" +
+                           twoSpheres(r1, r2, 1e-5, v) + "outputs: [{type: energy_balance}]\n";
+  RunPlan plan = test::planFromYaml("balance_clamped", text);
+  Simulation& s = *plan.simulation;
+  const double impact = 0.5 * reduced * v * v;
+  while (s.time() < 1e-4 / v + 2 * tc) s.step();
+  const auto& p = s.particles();
+  const double restitution = (p.velocity[1].x() - p.velocity[0].x()) / v;
+  const double dissipated = s.contactEnergy().dissipatedNormal;
+  std::printf("[reference] clamped collision: e %.6f (analytic %.6f), dissipated %.6e J (analytic %.6e)\n",
+              restitution, e, dissipated, (1 - e * e) * impact);
+  EXPECT_NEAR(restitution, e, M_PI * dt / tc);
+  EXPECT_NEAR(dissipated, (1 - e * e) * impact, M_PI * dt / tc * impact);
+  EXPECT_EQ(s.contactEnergy().stored(), 0.0) << "the contact ended";
+  EXPECT_LT(std::abs(balanceError(s)), M_PI * dt / tc * impact);
+}
+
 // An elastic Hertz sphere (restitution 1) thrown at a plane: at full compression the audited elastic energy is
 // the whole kinetic energy; after the rebound it is all kinetic again.
 TEST(EnergyBalance, ElasticHertzContactStoresTheImpactEnergyAtFullCompression) {

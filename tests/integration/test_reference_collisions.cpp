@@ -201,3 +201,47 @@ TEST(ReferenceCollisions, LinearRestitutionAndDurationHoldForUnequalMassesAndFor
   EXPECT_NEAR(w.duration / tc, 1, dt / tc);
   EXPECT_NEAR(w.v1.z(), e, 2 * (1 + e) * eta * dt);
 }
+
+// clamp_tensile: the normal force max(0, k d + g d'). Without the clamp a damped contact pulls at its end; with it
+// the contact ends where k d + g d' = 0, while the overlap is still positive: from the oscillator d(t) above,
+//   tan(w t*) = -2 eta w / (w^2 - eta^2),  w t* = pi - atan(2 eta w / (w^2 - eta^2)),
+//   e* = -d'(t*)/v = exp(-eta t*) (-cos(w t*) + (eta/w) sin(w t*))
+// (Schwager & Poeschel, "Coefficient of restitution and linear-dashpot model revisited", Granular Matter 9,
+// 2007). Here e = 0.5 unclamped and e* = 0.550: far apart against the sampling bound 2 (1 + e) eta dt = 0.006.
+TEST(ReferenceCollisions, ClampedLinearDashpotNeverPullsAndEndsWhereTheForceVanishes) {
+  const double k = 1000, mass = kM1;  // the sphere against the rigid plane: m* = m
+  const double eta = std::log(2.0) * std::sqrt(k / mass) / std::sqrt(kPi * kPi + std::log(2.0) * std::log(2.0));
+  const double w = std::sqrt(k / mass - eta * eta), g = 2 * eta * mass, tc = kPi / w;
+  const double unclamped = std::exp(-eta * tc);
+  const double wt = kPi - std::atan(2 * eta * w / (w * w - eta * eta)), tStar = wt / w;
+  const double clamped = std::exp(-eta * tStar) * (-std::cos(wt) + eta / w * std::sin(wt));
+  const double dt = tc / 400, v = 0.1;
+  char law[200];
+  std::snprintf(law, sizeof law, "{type: linear_spring_dashpot, stiffness: %.17g, damping: %.17g, clamp_tensile: %s}",
+                k, g, "%s");
+  for (const bool clamp : {false, true}) {
+    char text[200];
+    std::snprintf(text, sizeof text, law, clamp ? "true" : "false");
+    RunPlan plan = test::planFromYaml("clamp", wallCase(text, dt, v));
+    Simulation& s = *plan.simulation;
+    double leastForce = 0, forceEnd = -1;
+    const auto& p = s.particles();
+    for (long n = 0; n < 4000 && !(p.velocity[0].z() > 0 && p.position[0].z() > kR1); ++n) {
+      s.step();
+      if (p.position[0].z() < kR1) {
+        leastForce = std::min(leastForce, p.force[0].z());
+        if (forceEnd < 0 && p.velocity[0].z() > 0 && p.force[0].z() <= 0) forceEnd = s.time();
+      }
+    }
+    const double e = p.velocity[0].z() / v, expected = clamp ? clamped : unclamped;
+    report(clamp ? "clamped e" : "unclamped e", e, expected);
+    EXPECT_NEAR(e, expected, 2 * (1 + expected) * eta * dt) << (clamp ? "clamped" : "unclamped");
+    if (clamp) {
+      EXPECT_EQ(leastForce, 0) << "a clamped contact must never pull";
+    } else {
+      EXPECT_LT(leastForce, -0.01 * k * v / w) << "the plain dashpot pulls at the end of the contact";
+    }
+  }
+  EXPECT_NEAR(unclamped, 0.5, 1e-12);
+  EXPECT_GT(clamped - unclamped, 0.04);
+}
