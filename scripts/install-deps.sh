@@ -20,9 +20,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 # Python tools for tests and validation: an independent JSON Schema validator, YAML for case variants,
-# numpy and matplotlib for the validation checks and their figures, h5py to read HDF5 output independently.
-python_tools=(check-jsonschema pyyaml numpy matplotlib h5py)
-if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import yaml, numpy, matplotlib, h5py" 2>/dev/null \
+# numpy and matplotlib for the validation checks and their figures, h5py to read HDF5 output independently;
+# wheel so that `pip install --no-build-isolation ./python` (the reader, offline) builds with this setuptools.
+python_tools=(check-jsonschema pyyaml numpy matplotlib h5py wheel)
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import yaml, numpy, matplotlib, h5py, wheel" 2>/dev/null \
     || [ ! -x .venv/bin/check-jsonschema ]; then
   python3 -m venv .venv
   .venv/bin/pip install -q "${python_tools[@]}"
