@@ -94,3 +94,25 @@ add_test(NAME test_tmp_reset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.s
 add_test(NAME test_tmp_clean COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.sh check ${DPM_TEST_TMPDIR})
 set_tests_properties(test_tmp_reset PROPERTIES FIXTURES_SETUP test_tmp TIMEOUT 60)
 set_tests_properties(test_tmp_clean PROPERTIES FIXTURES_CLEANUP test_tmp TIMEOUT 60)
+
+# The Python reader (python/dpmapp) on a run, against the case, summary.json, free fall and the documented
+# units; its offline pip install into a throwaway venv; and, where ParaView's pvpython is found, the ParaView
+# script rendering a run off screen. After the loop above, so each sets TMPDIR and the fixture itself.
+add_test(NAME python_reader
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_python_reader.py
+                 $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+add_test(NAME python_reader_install
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_python_install.py
+                 ${PROJECT_SOURCE_DIR})
+set(dpm_python_tests python_reader python_reader_install)
+find_program(DPM_PVPYTHON pvpython)
+if(DPM_PVPYTHON)
+  add_test(NAME paraview_show
+           COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_paraview_show.py
+                   $<TARGET_FILE:dpmapp> ${DPM_PVPYTHON} ${PROJECT_SOURCE_DIR})
+  list(APPEND dpm_python_tests paraview_show)
+else()
+  message(STATUS "pvpython not found: the test paraview_show (python/dpmapp/paraview_show.py in ParaView) is not registered")
+endif()
+set_tests_properties(${dpm_python_tests} PROPERTIES LABELS "cli" TIMEOUT 300 ENVIRONMENT "TMPDIR=${DPM_TEST_TMPDIR}"
+                     FIXTURES_REQUIRED test_tmp)
