@@ -105,11 +105,19 @@ add_test(NAME python_reader_install
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_python_install.py
                  ${PROJECT_SOURCE_DIR})
 set(dpm_python_tests python_reader python_reader_install)
+# -DDPM_PVPYTHON=/path/to/pvpython names one that is not on the PATH. A ParaView built for X (Debian's) needs
+# a display even off screen: xvfb-run, where there is one, gives it a virtual one (24-bit: GLX needs it).
 find_program(DPM_PVPYTHON pvpython)
+find_program(DPM_XVFB_RUN xvfb-run)
 if(DPM_PVPYTHON)
+  set(dpm_virtual_display)
+  if(DPM_XVFB_RUN)
+    set(dpm_virtual_display ${DPM_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  endif()
   add_test(NAME paraview_show
-           COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_paraview_show.py
-                   $<TARGET_FILE:dpmapp> ${DPM_PVPYTHON} ${PROJECT_SOURCE_DIR})
+           COMMAND ${dpm_virtual_display} ${PROJECT_SOURCE_DIR}/.venv/bin/python
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_paraview_show.py $<TARGET_FILE:dpmapp> ${DPM_PVPYTHON}
+                   ${PROJECT_SOURCE_DIR})
   list(APPEND dpm_python_tests paraview_show)
 else()
   message(STATUS "pvpython not found: the test paraview_show (python/dpmapp/paraview_show.py in ParaView) is not registered")

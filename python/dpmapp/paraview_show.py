@@ -17,6 +17,7 @@ import sys
 SPHERE_SCALE_FACTOR = 2.0
 SPHERE_RESOLUTION = 16  # facets around a sphere: round enough for a picture, cheap for 10^5 particles
 WALL_OPACITY = 0.3  # see-through, so that walls in front do not hide the particles
+WALL_COLOUR = [0.75, 0.75, 0.8]
 
 
 def find_series(folder):
@@ -30,6 +31,17 @@ def find_series(folder):
         raise ValueError(f"{folder} has no particles.pvd: the case needs a 'vtk' output with particles: true")
     walls = folder / "walls.pvd"
     return {"particles": particles, "walls": walls if walls.is_file() else None}
+
+
+def time_values(timestep_values):
+    """A reader's TimestepValues as a list of floats: ParaView gives a sequence, one number for a series
+    of one snapshot, or None for data without time."""
+    if timestep_values is None:
+        return []
+    try:
+        return [float(t) for t in timestep_values]
+    except TypeError:
+        return [float(timestep_values)]
 
 
 def pick_time(times, wanted):
@@ -67,7 +79,10 @@ def _camera_from_front(view, bounds):
 
 
 def show(series, time=None, color_by="velocity", screenshot=None, resolution=(1280, 960)):
-    from paraview import simple  # here, not at the top: pvpython has it, a plain Python does not
+    try:
+        from paraview import simple  # here, not at the top: pvpython has it, a plain Python does not
+    except ImportError:
+        raise ImportError("paraview_show.py needs ParaView's Python: run it with pvpython") from None
 
     view = simple.GetActiveViewOrCreate("RenderView")
     particles = simple.PVDReader(registrationName="particles", FileName=str(series["particles"]))
@@ -85,12 +100,14 @@ def show(series, time=None, color_by="velocity", screenshot=None, resolution=(12
     if series["walls"] is not None:
         walls = simple.PVDReader(registrationName="walls", FileName=str(series["walls"]))
         wall_display = simple.Show(walls, view)
-        simple.ColorBy(wall_display, None)
+        # Solid colour. (ColorBy(display, None) fails in ParaView 5.11 on a display that was never coloured.)
+        wall_display.ColorArrayName = ["CELLS", ""]
+        wall_display.DiffuseColor = WALL_COLOUR
         wall_display.Opacity = WALL_OPACITY
 
     scene = simple.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
-    shown = pick_time(list(particles.TimestepValues or []), time)
+    shown = pick_time(time_values(particles.TimestepValues), time)
     if shown is not None:
         scene.AnimationTime = shown
     spheres.UpdatePipeline(shown if shown is not None else 0.0)
@@ -112,9 +129,17 @@ def main(argv=None):
     except ValueError as e:
         print(f"paraview_show: {e}", file=sys.stderr)
         return 2
-    show(series, time=args.time, color_by=args.color_by, screenshot=args.screenshot, resolution=args.resolution)
+    try:
+        show(series, time=args.time, color_by=args.color_by, screenshot=args.screenshot, resolution=args.resolution)
+    except ImportError as e:
+        print(f"paraview_show: {e}", file=sys.stderr)
+        return 2
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    status = main()
+    # Only errors exit through sys.exit: after rendering, it makes pvpython 5.11 crash in its teardown (X
+    # error, or SIGSEGV) and fail; leaving the script normally exits with 0.
+    if status:
+        sys.exit(status)

@@ -3,7 +3,7 @@
 
 A few beads resting on a floor (written here) run with a 'vtk' output; the script renders the last snapshot.
 The picture must exist, have the asked-for size, and show something: not one flat colour (an empty scene is
-the background only). Registered by tests/CMakeLists.txt only where CMake finds pvpython.
+the background only), and beads over a good part of it. Registered by tests/CMakeLists.txt only where CMake finds pvpython.
 
 Usage: test_paraview_show.py <path to dpmapp> <path to pvpython> <source dir>   (the project's .venv python)
 """
@@ -24,7 +24,6 @@ ROOT = pathlib.Path(sys.argv[3]).resolve()
 
 CASE = """simulation:
   end_time: 0.02 s
-  time_step: 1e-5 s
   gravity: [0, 0, -9.81]
   domain: {min: [0, 0, 0], max: [5 mm, 5 mm, 5 mm]}
 species:
@@ -63,8 +62,12 @@ class ParaviewShow(unittest.TestCase):
                          "--screenshot", picture, "--resolution", 320, 240)
         image = matplotlib.image.imread(picture)
         self.assertEqual(image.shape[:2], (240, 320))
-        colours = np.unique(image[..., :3].reshape(-1, 3), axis=0)
-        self.assertGreater(len(colours), 10, "the picture is flat: nothing was drawn")
+        rgb = image[..., :3]
+        self.assertGreater(len(np.unique(rgb.reshape(-1, 3), axis=0)), 10, "the picture is flat: nothing was drawn")
+        # The beads fill a good part of the picture (the camera is fitted to them): not just a few pixels.
+        background = rgb[0, 0]
+        drawn = np.abs(rgb - background).max(axis=2) > 0.05
+        self.assertGreater(drawn.mean(), 0.05, "less than 5% of the picture differs from the background")
 
 
 if __name__ == "__main__":

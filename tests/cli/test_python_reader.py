@@ -290,6 +290,10 @@ class PythonReader(unittest.TestCase):
             script.find_series(no_vtk)
         self.assertEqual(script.pick_time([0.0, 0.05, 0.1], None), 0.1)
         self.assertEqual(script.pick_time([0.0, 0.05, 0.1], 0.06), 0.05)
+        self.assertEqual(script.pick_time([], None), None)
+        self.assertEqual(script.time_values((0, 0.5)), [0.0, 0.5])
+        self.assertEqual(script.time_values(0.5), [0.5])
+        self.assertEqual(script.time_values(None), [])
         args = script.parse_arguments([str(self.folder), "--screenshot", "x.png", "--time", "0.05"])
         self.assertEqual((args.run_folder, args.screenshot, args.time), (self.folder, pathlib.Path("x.png"), 0.05))
 
