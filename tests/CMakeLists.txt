@@ -83,6 +83,40 @@ add_test(NAME restart_end_to_end
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(restart_end_to_end PROPERTIES LABELS "cli" TIMEOUT 900)
 
+# One run per folder (the lock), the cost of a draining run, progress after a restart, batch logs.
+add_test(NAME run_sessions
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sessions.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(run_sessions PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# The Python reader (python/dpmapp) on a run, against the case, summary.json, free fall and the documented
+# units; its offline pip install into a throwaway venv; and, where ParaView's pvpython is found, the ParaView
+# script rendering a run off screen.
+add_test(NAME python_reader
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_python_reader.py
+                 $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+add_test(NAME python_reader_install
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_python_install.py
+                 ${PROJECT_SOURCE_DIR})
+set(dpm_python_tests python_reader python_reader_install)
+# -DDPM_PVPYTHON=/path/to/pvpython names one that is not on the PATH. A ParaView built for X (Debian's) needs
+# a display even off screen: xvfb-run, where there is one, gives it a virtual one (24-bit: GLX needs it).
+find_program(DPM_PVPYTHON pvpython)
+find_program(DPM_XVFB_RUN xvfb-run)
+if(DPM_PVPYTHON)
+  set(dpm_virtual_display)
+  if(DPM_XVFB_RUN)
+    set(dpm_virtual_display ${DPM_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  endif()
+  add_test(NAME paraview_show
+           COMMAND ${dpm_virtual_display} ${PROJECT_SOURCE_DIR}/.venv/bin/python
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_paraview_show.py $<TARGET_FILE:dpmapp> ${DPM_PVPYTHON}
+                   ${PROJECT_SOURCE_DIR})
+  list(APPEND dpm_python_tests paraview_show)
+else()
+  message(STATUS "pvpython not found: the test paraview_show (python/dpmapp/paraview_show.py in ParaView) is not registered")
+endif()
+set_tests_properties(${dpm_python_tests} PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # Every test above runs with TMPDIR=<build>/test-tmp, after test_tmp_reset and before test_tmp_clean: ctest
 # adds both to any selection of tests and starts the cleanup only once all of them are done, also under -j.
 get_property(dpm_script_tests DIRECTORY PROPERTY TESTS)
@@ -94,8 +128,3 @@ add_test(NAME test_tmp_reset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.s
 add_test(NAME test_tmp_clean COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_tmp.sh check ${DPM_TEST_TMPDIR})
 set_tests_properties(test_tmp_reset PROPERTIES FIXTURES_SETUP test_tmp TIMEOUT 60)
 set_tests_properties(test_tmp_clean PROPERTIES FIXTURES_CLEANUP test_tmp TIMEOUT 60)
-
-# One run per folder (the lock), the cost of a draining run, progress after a restart, batch logs.
-add_test(NAME run_sessions
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sessions.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
-set_tests_properties(run_sessions PROPERTIES LABELS "cli" TIMEOUT 600)
