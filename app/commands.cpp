@@ -10,6 +10,7 @@
 #include "case/case_spec.hpp"
 #include "case/load_case.hpp"
 #include "core/diagnostics.hpp"
+#include "core/text.hpp"
 #include "engine/build_run.hpp"
 #include "engine/run_loop.hpp"
 #include "params/doc.hpp"
@@ -57,6 +58,36 @@ int listCommand() {
   return kOk;
 }
 
+namespace {
+
+// `dpmapp doc walls` or `doc species`: a top-level key of the case, documented by its section's spec or its
+// component kind. Null when `name` is not one.
+const ParamSpec* topLevelKey(const std::string& name) { return caseSpec().find(name); }
+
+int docTopLevel(const ParamSpec& key, const std::string& type) {
+  if (key.type == ParamType::Component || key.type == ParamType::ComponentList) {
+    const ComponentKind* k = catalog().findKind(key.kind);
+    if (k && type.empty()) {
+      std::cout << kindDoc(*k);
+      return kOk;
+    }
+    return docCommand(key.kind, type, false);
+  }
+  if (!type.empty()) {
+    fmt::print(stderr, "'{}' is a section of the case, not a kind of component: it has no types; try 'dpmapp doc {}'\n",
+               key.name, key.name);
+    return kUsage;
+  }
+  if (key.section) {
+    std::cout << key.name << ": " << key.doc << "\n" << specDoc(*key.section, false);
+  } else {
+    std::cout << key.name << " (" << key.typeName() << "): " << key.doc << "\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
 int docCommand(const std::string& kind, const std::string& type, bool markdown) {
   if (markdown) {
     std::cout << caseReferenceMarkdown(caseSpec(), catalog());
@@ -64,14 +95,19 @@ int docCommand(const std::string& kind, const std::string& type, bool markdown) 
   }
   if (kind.empty() || kind == "case") {
     std::cout << specDoc(caseSpec(), false)
-              << "\nKinds of components: dpmapp list; one kind: dpmapp doc <kind> [<type>]\n";
+              << "\nOne section: dpmapp doc <section>; kinds of components: dpmapp list; one kind: dpmapp doc <kind> "
+                 "[<type>]\n";
     return kOk;
   }
   const ComponentKind* k = catalog().findKind(kind);
   if (!k) {
-    std::vector<std::string> kinds;
-    for (const auto& [name, info] : catalog().kinds()) kinds.push_back(name);
-    fmt::print(stderr, "unknown kind '{}'; kinds: {}\n", kind, fmt::join(kinds, ", "));
+    if (const ParamSpec* key = topLevelKey(kind)) return docTopLevel(*key, type);
+    std::vector<std::string> names = caseSpec().keys();
+    for (const auto& [name, info] : catalog().kinds()) names.push_back(name);
+    const std::string suggestion = closestMatch(kind, names);
+    fmt::print(stderr, "unknown section or kind '{}'{}; sections: {}; kinds: {}\n", kind,
+               suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?", fmt::join(caseSpec().keys(), ", "),
+               fmt::join(std::vector<std::string>(names.begin() + static_cast<long>(caseSpec().keys().size()), names.end()), ", "));
     return kUsage;
   }
   if (type.empty()) {
@@ -80,7 +116,9 @@ int docCommand(const std::string& kind, const std::string& type, bool markdown) 
   }
   const Spec* spec = catalog().findType(kind, type);
   if (!spec) {
-    fmt::print(stderr, "unknown {} type '{}'; types: {}\n", kind, type, fmt::join(k->typeNames(), ", "));
+    const std::string suggestion = closestMatch(type, k->typeNames());
+    fmt::print(stderr, "unknown {} type '{}'{}; types: {}\n", kind, type,
+               suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?", fmt::join(k->typeNames(), ", "));
     return kUsage;
   }
   std::cout << specDoc(*spec, true);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "core/version.hpp"
 
 namespace {
 
@@ -23,8 +24,9 @@ int dispatch(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && looksLikeCaseFile(args[0])) args.insert(args.begin(), "run");
 
-  CLI::App cli{"dpmapp — discrete particle simulation of granular materials, driven by a case file"};
+  CLI::App cli{"dpmapp — discrete particle simulation of granular materials, driven by a case file", "dpmapp"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", "dpmapp " + dpm::versionText());
   RunArguments run;
   auto* runCmd = cli.add_subcommand("run", "validate a case, run it and write its outputs");
   runCmd->add_option("case", run.casePath, "case file (.yaml or .xml)")->required();
@@ -70,7 +72,7 @@ int dispatch(int argc, char** argv) {
   std::string kind, type;
   bool markdown = false;
   auto* docCmd = cli.add_subcommand("doc", "document the case language, a kind, or one type");
-  docCmd->add_option("kind", kind, "kind of component (see 'dpmapp list')");
+  docCmd->add_option("kind", kind, "a section of the case (simulation, species, ...) or a kind of component (see 'dpmapp list')");
   docCmd->add_option("type", type, "type within the kind");
   docCmd->add_flag("--markdown", markdown, "the whole reference as Markdown");
 

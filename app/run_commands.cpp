@@ -82,6 +82,16 @@ RunOptions sessionRunOptions(const SessionOptions& session, double baselineMemor
   return options;
 }
 
+// Particles that left the domain: deleted (outside_domain: delete) or still out there (warn).
+void reportDomainExits(const Simulation& sim) {
+  if (sim.leftDomain() > 0)
+    fmt::print("note: {} particles left the domain and were deleted (simulation.outside_domain: delete; summary.json "
+               "particles.left_domain)\n",
+               sim.leftDomain());
+  if (const std::size_t outside = sim.outsideDomainNow(); outside > 0)
+    fmt::print("warning: {} particles are outside the domain (simulation.outside_domain: warn)\n", outside);
+}
+
 int execute(RunPlan& plan, const fs::path& folder, RunOptions& options, const std::string& what) {
   fmt::print("dpmapp: {} '{}' in {}\n", what, plan.name, fs::absolute(folder).string());
   for (const auto& note : plan.notes) fmt::print("  {}\n", note);
@@ -111,6 +121,7 @@ int execute(RunPlan& plan, const fs::path& folder, RunOptions& options, const st
   fmt::print("done: {} steps, {} particles, t = {:.6g} s, wall time {:.3g} s ({:.3g} particle-steps/s)\n",
              report.steps, report.particles, plan.simulation->time(), report.wallSeconds,
              report.particleStepsPerSecond);
+  reportDomainExits(*plan.simulation);
   fmt::print("outputs in {}:\n", fs::absolute(folder).string());
   for (const auto& f : report.files) fmt::print("  {}\n", f.string());
   return kOk;

@@ -19,5 +19,5 @@ if(NOT DPM_GIT_REVISION)
 endif()
 # Only on the files that print them: a definition on the whole target made every reconfigure (a new commit, a
 # new test file) recompile the library, the app and the tests.
-set_source_files_properties(engine/checkpoint.cpp engine/run_summary.cpp io/hdf5_output.cpp PROPERTIES
+set_source_files_properties(core/version.cpp engine/checkpoint.cpp engine/run_summary.cpp io/hdf5_output.cpp PROPERTIES
                             COMPILE_DEFINITIONS "DPM_VERSION=\"${PROJECT_VERSION}\";DPM_GIT_REVISION=\"${DPM_GIT_REVISION}\"")

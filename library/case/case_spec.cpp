@@ -38,6 +38,13 @@ Spec simulationSpec() {
             "memory as the scene mixes; 0 keeps the order of insertion")
       .byDefault("10")
       .in(Range::atLeast(0));
+  s.choice("outside_domain", {"delete", "warn", "stop"},
+           "what happens to a particle whose centre leaves the domain across a face that is not periodic: stop (the "
+           "run fails, naming the particle: an escape is usually a leak in the walls or an unstable step, which must "
+           "not pass unseen), delete (removed, counted in summary.json as left_domain, the energy it carries booked "
+           "as removed: for open scenes), warn (kept and simulated; the count outside at the end is reported). "
+           "Checked when the neighbour list is rebuilt, so a particle is at most half the skin beyond the face by then")
+      .byDefault("stop");
   s.integer("seed", "seed of the random number generator (same seed, same run)").byDefault("1").in(Range::atLeast(0));
   return s;
 }

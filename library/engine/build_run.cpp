@@ -225,6 +225,10 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   // it holds only about a third more pairs than touch.
   settings.skin = 0.2 * smallestRadius;
   settings.generalContactKernel = sim.string("contact_kernel") == "general";
+  const std::string outside = sim.string("outside_domain");
+  settings.outsideDomain = outside == "stop"   ? OutsideDomain::Stop
+                           : outside == "warn" ? OutsideDomain::Warn
+                                               : OutsideDomain::Delete;
   settings.sortEveryRebuilds = static_cast<std::uint64_t>(sim.integer("sort_every_rebuilds"));
   plan.notes.push_back(std::string("neighbour search: ") + (settings.hierarchicalGrid ? "hierarchical grid" : "linked cells") +
                        (search == "auto" ? " (auto, size ratio " + formatNumber(largest / smallestRadius) + ")" : ""));

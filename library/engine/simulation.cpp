@@ -68,9 +68,11 @@ void Simulation::step() {
   // Run-time boundaries and inserters act on the owned particles; a change drops the ghosts and the list
   // is rebuilt (the pairs' indices refer to the store as it was before the change: keep its ids).
   bool changed = false;
-  if (!runBoundaries_.empty() || !runInserters_.empty()) {
+  // Only when the list is rebuilt anyway: a scene whose particles stay inside pays nothing per step.
+  const bool checkDomain = moved && settings_.outsideDomain != OutsideDomain::Warn;
+  if (!runBoundaries_.empty() || !runInserters_.empty() || checkDomain) {
     idsBefore_ = particles_.id;
-    changed = applyRunTimeChanges(dt);
+    changed = applyRunTimeChanges(dt, checkDomain);
   }
   if (changed || !listValid_ || moved)
     rebuildPairs(changed ? idsBefore_ : particles_.id);
@@ -114,12 +116,14 @@ std::unordered_map<std::uint64_t, ContactState> Simulation::touchingPairs(const 
   return kept;
 }
 
-bool Simulation::applyRunTimeChanges(double dt) {
-  std::size_t removedNow = 0, insertedNow = 0;
+bool Simulation::applyRunTimeChanges(double dt, bool checkDomain) {
+  std::size_t removedNow = checkDomain ? handleParticlesOutsideDomain() : 0, insertedNow = 0;
   if (!runBoundaries_.empty()) {
     const double before = kineticEnergy() + potentialEnergy();
-    for (auto& b : runBoundaries_) removedNow += b->duringRun(particles_, time_);
-    if (removedNow > 0) energy_.removed += before - (kineticEnergy() + potentialEnergy());
+    std::size_t byBoundaries = 0;
+    for (auto& b : runBoundaries_) byBoundaries += b->duringRun(particles_, time_);
+    if (byBoundaries > 0) energy_.removed += before - (kineticEnergy() + potentialEnergy());
+    removedNow += byBoundaries;
   }
   const std::size_t first = particles_.owned();
   for (auto& in : runInserters_) insertedNow += in->duringRun(particles_, time_ - dt, dt, rng_);
@@ -127,6 +131,43 @@ bool Simulation::applyRunTimeChanges(double dt) {
   removed_ += removedNow;
   inserted_ += insertedNow;
   return removedNow + insertedNow > 0;
+}
+
+namespace {
+bool outsideOnAClosedAxis(const Vec3& x, const Box& domain, const Topology& topology) {
+  for (int a = 0; a < 3; ++a)
+    if (!topology.periodic[static_cast<std::size_t>(a)] && (x[a] < domain.min[a] || x[a] > domain.max[a])) return true;
+  return false;
+}
+}  // namespace
+
+std::size_t Simulation::handleParticlesOutsideDomain() {
+  auto& p = particles_;
+  std::size_t deleted = 0;
+  for (std::size_t i = p.owned(); i-- > 0;) {
+    if (!outsideOnAClosedAxis(p.position[i], settings_.domain, settings_.topology)) continue;
+    if (settings_.outsideDomain == OutsideDomain::Stop) {
+      std::ostringstream m;
+      m << "particle " << p.id[i] << " left the domain at t = " << time_ << " s (step " << step_ << "): its centre is at ("
+        << p.position[i].x() << ", " << p.position[i].y() << ", " << p.position[i].z() << ") m, the domain is ("
+        << settings_.domain.min.x() << ", " << settings_.domain.min.y() << ", " << settings_.domain.min.z() << ") to ("
+        << settings_.domain.max.x() << ", " << settings_.domain.max.y() << ", " << settings_.domain.max.z()
+        << ") m; close the scene with walls, enlarge the domain, or set simulation.outside_domain to 'delete' or 'warn'";
+      throw RunError(m.str());
+    }
+    energy_.removed += mechanicalEnergy(i);
+    p.removeOwned(i);
+    ++deleted;
+  }
+  leftDomain_ += deleted;
+  return deleted;
+}
+
+std::size_t Simulation::outsideDomainNow() const {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < particles_.owned(); ++i)
+    n += outsideOnAClosedAxis(particles_.position[i], settings_.domain, settings_.topology);
+  return n;
 }
 
 void Simulation::rebuildPairs(const std::vector<std::uint64_t>& idsOfTheList) {

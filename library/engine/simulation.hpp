@@ -25,6 +25,9 @@
 
 namespace dpm {
 
+// What happens to a particle whose centre leaves the domain across a face that is not periodic.
+enum class OutsideDomain { Delete, Warn, Stop };
+
 struct SimulationSettings {
   double endTime = 0;
   double timeStep = 0;
@@ -47,6 +50,8 @@ struct SimulationSettings {
   bool energyAudit = false;
   // Sort the owned particles by cell every this many list rebuilds (0: never).
   std::uint64_t sortEveryRebuilds = 10;
+  // Checked when the neighbour list is rebuilt (a particle is then at most half the skin further out).
+  OutsideDomain outsideDomain = OutsideDomain::Stop;
 };
 
 class BinaryReader;
@@ -83,6 +88,8 @@ class Simulation {
   void seedRunRandom(std::uint64_t seed) { rng_.seed(seed); }
   std::size_t inserted() const { return inserted_; }
   std::size_t removed() const { return removed_; }
+  std::size_t leftDomain() const { return leftDomain_; }  // deleted for leaving the domain (part of removed())
+  std::size_t outsideDomainNow() const;                    // owned particles outside it now (outside_domain: warn)
 
   void step();  // advances by one time step
   // Computes the forces of the current state if that has not happened yet (before the first step, and
@@ -150,7 +157,8 @@ class Simulation {
   // pairs in `kept` (by pair key). `runTimeChanges` lets the run-time boundaries and inserters act first.
   void rebuildPairs(const std::vector<std::uint64_t>& idsOfTheList);
   // Runs the run-time boundaries and inserters; returns whether they changed the particles.
-  bool applyRunTimeChanges(double dt);
+  bool applyRunTimeChanges(double dt, bool checkDomain);
+  std::size_t handleParticlesOutsideDomain();  // deletes them, or stops the run
   // The history of the touching pairs by id pair; `ids` are the store's ids when the list was built.
   std::unordered_map<std::uint64_t, ContactState> touchingPairs(const std::vector<std::uint64_t>& ids) const;
   void listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept);
@@ -196,7 +204,7 @@ class Simulation {
   std::vector<std::unique_ptr<Inserter>> runInserters_;
   std::vector<std::unique_ptr<Boundary>> runBoundaries_;
   std::mt19937_64 rng_;
-  std::size_t inserted_ = 0, removed_ = 0;
+  std::size_t inserted_ = 0, removed_ = 0, leftDomain_ = 0;
   std::uint64_t candidatePairs_ = 0;
   EnergyBalance energy_;  // accumulated terms; `now` is filled in on request
   bool recording_ = false;

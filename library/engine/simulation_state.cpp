@@ -86,6 +86,11 @@ void Simulation::saveState(BinaryWriter& out) const {
     audit.put<std::uint8_t>(ledger_.started);
     out.putSection("energy_audit", audit);
   }
+  if (leftDomain_ > 0) {  // optional, last: checkpoints of runs where none left (and older ones) lack it
+    BinaryWriter exits;
+    exits.put<std::uint64_t>(leftDomain_);
+    out.putSection("domain_exits", exits);
+  }
 }
 
 void Simulation::restoreState(BinaryReader& in) {
@@ -148,6 +153,13 @@ void Simulation::restoreState(BinaryReader& in) {
     ledger.started = audit.get<std::uint8_t>() != 0;
     audit.expectEnd();
   }
+  std::uint64_t leftDomain = 0;
+  if (in.remaining() > 0) {
+    BinaryReader exits = in.section("domain_exits");
+    leftDomain = exits.get<std::uint64_t>();
+    exits.expectEnd();
+    if (leftDomain > removed) exits.fail("more particles left the domain than were removed");
+  }
 
   // All read and checked: take it over.
   time_ = time;
@@ -156,6 +168,7 @@ void Simulation::restoreState(BinaryReader& in) {
   reach_ = reach;
   inserted_ = inserted;
   removed_ = removed;
+  leftDomain_ = leftDomain;
   candidatePairs_ = candidates;
   energy_ = energy;
   ledger_ = ledger;

@@ -2,6 +2,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -12,6 +13,39 @@ namespace {
 
 SourceLocation at(const std::string& file, const YAML::Mark& mark) {
   return {file, mark.line + 1, mark.column + 1};
+}
+
+bool hasKey(const Node& map, const std::string& key) {
+  for (const auto& e : map.entries)
+    if (e.key == key) return true;
+  return false;
+}
+
+// YAML's merge key: `<<: *base` (or `<<: [*a, *b]`) copies the keys of the aliased maps that the map does not
+// give itself; of several maps, the first that gives a key wins. The merged entries keep their own source
+// lines, so a message about one points at the anchor that gave it.
+void applyMergeKeys(Node& map, Diagnostics& diagnostics) {
+  std::vector<Node> merged;
+  std::vector<MapEntry> kept;
+  for (auto& e : map.entries) {
+    if (e.key != "<<") {
+      kept.push_back(std::move(e));
+      continue;
+    }
+    if (e.value.isMap()) {
+      merged.push_back(std::move(e.value));
+    } else if (e.value.isSequence() && !e.value.items.empty() &&
+               std::all_of(e.value.items.begin(), e.value.items.end(), [](const Node& n) { return n.isMap(); })) {
+      for (auto& item : e.value.items) merged.push_back(std::move(item));
+    } else {
+      diagnostics.error(e.keyWhere, "the merge key '<<' takes a map, usually an alias of one (<<: *name), or a list "
+                                    "of them (<<: [*a, *b])");
+    }
+  }
+  map.entries = std::move(kept);
+  for (auto& source : merged)
+    for (auto& e : source.entries)
+      if (!hasKey(map, e.key)) map.entries.push_back(std::move(e));
 }
 
 Node convert(const YAML::Node& y, const std::string& file, Diagnostics& diagnostics, int depth) {
@@ -49,6 +83,7 @@ Node convert(const YAML::Node& y, const std::string& file, Diagnostics& diagnost
         if (entry.value.isMap()) entry.value.where = entry.keyWhere;
         n.entries.push_back(std::move(entry));
       }
+      if (hasKey(n, "<<")) applyMergeKeys(n, diagnostics);
       break;
   }
   return n;

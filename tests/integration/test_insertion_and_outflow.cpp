@@ -12,7 +12,7 @@ using namespace dpm;
 
 namespace {
 std::string pourCase(const std::string& rate, const std::string& radius, const std::string& extra = "") {
-  return "simulation: {end_time: 1, time_step: 2e-5, gravity: [0, 0, -9.81], "
+  return "simulation: {end_time: 1, time_step: 2e-5, gravity: [0, 0, -9.81], outside_domain: warn, "
          "domain: {min: [0, 0, -0.5], max: [0.1, 0.1, 0.1]}}\n"
          "species: [{name: a, density: 2500}, {name: b, density: 5000}]\n"
          "contact_laws: [{normal: {type: linear_spring_dashpot, restitution: 0.5, contact_duration: 1e-3}}]\n"

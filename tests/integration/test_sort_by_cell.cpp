@@ -16,6 +16,7 @@ std::string scene(int sortEvery) {
   time_step: 1e-6
   domain: {min: [0, 0, 0], max: [10 mm, 10 mm, 10 mm]}
   gravity: [0, 0, -9.81]
+  outside_domain: warn
   sort_every_rebuilds: )" + std::to_string(sortEvery) + R"(
 species:
   - {name: g, density: 2500}
