@@ -53,6 +53,46 @@ class Cli(unittest.TestCase):
         case.write_text(TINY.replace("TIME_STEP", time_step))
         return case
 
+    def test_version_names_the_release_and_the_revision(self):
+        run = dpmapp("--version")
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertRegex(run.stdout.strip(), r"^dpmapp \d+\.\d+\.\d+ \(git [0-9a-f]{7,}|unknown\)$")
+        self.assertIn("Usage: dpmapp", dpmapp("--help").stdout)
+
+    def test_doc_documents_the_top_level_sections_and_suggests_names(self):
+        species = dpmapp("doc", "species")
+        self.assertEqual(species.returncode, 0, species.stderr)
+        self.assertIn("density", species.stdout)
+        simulation = dpmapp("doc", "simulation")
+        self.assertIn("end_time", simulation.stdout)
+        self.assertIn("outside_domain", simulation.stdout)
+        walls = dpmapp("doc", "walls")  # a list of components: the kind's reference
+        self.assertEqual(walls.returncode, 0, walls.stderr)
+        self.assertIn("plane", walls.stdout)
+        typo = dpmapp("doc", "specis")
+        self.assertEqual(typo.returncode, 64)
+        self.assertIn("did you mean 'species'", typo.stderr)
+        self.assertIn("did you mean 'plane'", dpmapp("doc", "wall", "plne").stderr)
+        self.assertEqual(dpmapp("doc", "simulation", "x").returncode, 64)
+
+    def test_yaml_merge_keys_copy_the_anchored_map(self):
+        case = self.tmp / "merge.yaml"
+        case.write_text(TINY.replace("TIME_STEP", "").replace(
+            "species:\n  - {name: g, density: 2500}",
+            "species:\n  - &glass {name: g, density: 2500}\n  - <<: *glass\n    name: h"))
+        run = dpmapp("check", case)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        effective = self.tmp / "merged"
+        self.assertEqual(dpmapp("run", case, "-o", effective).returncode, 0)
+        text = (effective / "run.yaml").read_text()
+        self.assertRegex(text, r"name: h\n\s+density: 2500")  # the merged key, written out
+        bad = self.tmp / "bad_merge.yaml"
+        bad.write_text(TINY.replace("TIME_STEP", "").replace("  - {name: g, density: 2500}",
+                                                               "  - {name: g, density: 2500, <<: 3}"))
+        run = dpmapp("check", bad)
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("the merge key '<<' takes a map", run.stderr)
+
     def test_schema_is_json_and_matches_committed_copy(self):
         run = dpmapp("schema")
         self.assertEqual(run.returncode, 0)
