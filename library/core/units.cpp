@@ -25,9 +25,7 @@ std::string Dimension::siUnit() const {
   return out.empty() ? "1" : out;
 }
 
-namespace {
-
-const std::map<std::string, Quantity>& unitTable() {
+const std::map<std::string, Quantity>& knownUnits() {
   static const std::map<std::string, Quantity> table = [] {
     std::map<std::string, Quantity> t;
     const Dimension L = Dimension::Length(), M = Dimension::Mass(), T = Dimension::Time(),
@@ -59,8 +57,6 @@ const std::map<std::string, Quantity>& unitTable() {
   return table;
 }
 
-}  // namespace
-
 std::optional<Quantity> parseUnit(const std::string& unitText, std::string* error) {
   Quantity result{1, {}};
   const std::string unit = trim(unitText);
@@ -86,11 +82,11 @@ std::optional<Quantity> parseUnit(const std::string& unitText, std::string* erro
     std::size_t start = i;
     while (i < unit.size() && (std::isalpha(static_cast<unsigned char>(unit[i])) || (unit[i] & 0x80))) ++i;
     const std::string symbol = unit.substr(start, i - start);
-    const auto it = unitTable().find(symbol);
-    if (symbol.empty() || it == unitTable().end()) {
+    const auto it = knownUnits().find(symbol);
+    if (symbol.empty() || it == knownUnits().end()) {
       if (error) {
         std::vector<std::string> known;
-        for (const auto& [name, q] : unitTable()) known.push_back(name);
+        for (const auto& [name, q] : knownUnits()) known.push_back(name);
         const std::string guess = closestMatch(symbol.empty() ? unit.substr(start) : symbol, known);
         *error = "unknown unit '" + (symbol.empty() ? unit.substr(start) : symbol) + "'" +
                  (guess.empty() ? "" : "; did you mean '" + guess + "'?");

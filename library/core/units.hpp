@@ -2,6 +2,7 @@
 // Physical units. Case files are SI; a value may carry a unit ("2 mm", "50 GPa", "30 rpm", "25 deg"),
 // converted to SI when the case is loaded. Angles are tracked as their own dimension so that "30 rpm"
 // is accepted for an angular velocity but refused for a plain frequency.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,10 @@ struct Quantity {
   double value = 0;  // in SI
   Dimension dimension;
 };
+
+// Every unit symbol the parser knows ("mm", "kPa", "rpm", ...) with its factor to SI and its dimension. The
+// JSON Schema builds its unit patterns from this table, so that the schema and the parser agree.
+const std::map<std::string, Quantity>& knownUnits();
 
 // Parses a unit expression such as "mm", "kg/m^3", "N/m", "m s^-2", "rpm". Returns nullopt if unknown;
 // `error` then says which symbol was not understood.
