@@ -1,134 +1,223 @@
 #include "params/schema.hpp"
 
+#include <cstdint>
+#include <limits>
 #include <regex>
+
+#include "params/schema_defaults.hpp"
+#include "params/schema_text.hpp"
+#include "params/unit_pattern.hpp"
 
 namespace dpm {
 namespace {
 
 using nlohmann::json;
 
-// A number followed by a unit, e.g. "2 mm", "2500 kg/m^3", "30 rpm".
-const char* kNumberWithUnit = R"(^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*[^\s\d].*$)";
+// A stable identifier, not a download address: the schema is schema/case.schema.json in the repository and
+// `dpmapp schema` prints it (docs/editor-setup.md says how to point an editor at it).
+const char* kSchemaId = "urn:dpmapp:schema:case";
 
-std::string describe(const ParamSpec& p) {
-  std::string d = p.doc;
-  if (p.dimension != Dimension::none()) d += " [" + p.dimension.siUnit() + "]";
-  if (p.defaultText) d += " (default: " + *p.defaultText + ")";
-  return d;
+// The sign a value written with a unit must have: exact for a lower bound of zero (every unit's factor to SI
+// is positive); other bounds are left to dpmapp (see unit_pattern.hpp).
+SignRule signRule(const Range& r) {
+  if (!r.min || *r.min != 0.0) return SignRule::Any;
+  return r.minOpen ? SignRule::Positive : SignRule::NonNegative;
 }
 
-json numberSchema(const ParamSpec& p) {
-  json n = {{"type", "number"}};
-  if (p.range.min) n[p.range.minOpen ? "exclusiveMinimum" : "minimum"] = *p.range.min;
-  if (p.range.max) n[p.range.maxOpen ? "exclusiveMaximum" : "maximum"] = *p.range.max;
-  if (p.dimension == Dimension::none()) return n;
-  return {{"anyOf", {n, {{"type", "string"}, {"pattern", kNumberWithUnit}}}}};
+// "kg m^-3" -> "kg_m-3": a $defs key that needs no escaping in a JSON pointer.
+std::string unitKey(const Dimension& d) {
+  std::string key;
+  for (const char c : d.siUnit())
+    if (c != '^') key += c == ' ' ? '_' : c;
+  return key;
 }
 
-json vectorSchema(const json& component) {
-  return {{"anyOf",
-           {{{"type", "array"}, {"items", component}, {"minItems", 3}, {"maxItems", 3}}, {{"type", "string"}}}}};
-}
-
-json specSchema(const Spec& spec, bool isComponent);
-
-json valueSchema(const ParamSpec& p) {
-  json s;
-  switch (p.type) {
-    case ParamType::Real: s = numberSchema(p); break;
-    case ParamType::Integer:
-      s = {{"type", "integer"}};
-      if (p.range.min) s["minimum"] = *p.range.min;
-      if (p.range.max) s["maximum"] = *p.range.max;
-      break;
-    case ParamType::Bool: s = {{"type", "boolean"}}; break;
-    case ParamType::String:
-    case ParamType::Name:
-    case ParamType::Reference: s = {{"type", "string"}}; break;
-    case ParamType::Choice: s = {{"enum", p.choices}}; break;
-    case ParamType::Vector3: {
-      ParamSpec component;
-      component.dimension = p.dimension;
-      s = vectorSchema(numberSchema(component));
-      break;
-    }
-    case ParamType::RealList: {
-      ParamSpec item;
-      item.dimension = p.dimension;
-      item.range = p.range;
-      s = {{"anyOf", {{{"type", "array"}, {"items", numberSchema(item)}, {"minItems", 1}}, {{"type", "string"}}}}};
-      break;
-    }
-    case ParamType::VectorList: {
-      ParamSpec component;
-      component.dimension = p.dimension;
-      s = {{"type", "array"}, {"items", vectorSchema(numberSchema(component))}, {"minItems", 1}};
-      break;
-    }
-    case ParamType::RealFunction: s = {{"type", {"number", "string"}}}; break;
-    case ParamType::VectorFunction: s = vectorSchema({{"type", {"number", "string"}}}); break;
-    case ParamType::ReferenceList: {
-      json a = {{"type", "array"}, {"items", {{"type", "string"}}}};
-      a["minItems"] = 1;
-      if (p.exactCount) a["minItems"] = a["maxItems"] = *p.exactCount;
-      s = {{"anyOf", {a, {{"type", "string"}, {"minLength", 1}}}}};
-      break;
-    }
-    case ParamType::Section: s = specSchema(*p.section, false); break;
-    case ParamType::SectionList:
-      s = {{"type", {"array", "null"}}, {"items", specSchema(*p.section, false)}};
-      break;
-    case ParamType::Component:
-      s = {{"$ref", "#/$defs/" + p.kind}};
-      if (!p.shorthandType.empty()) s = {{"anyOf", {{{"type", {"number", "string"}}}, s}}};
-      break;
-    case ParamType::ComponentList:
-      s = {{"type", {"array", "null"}}, {"items", {{"$ref", "#/$defs/" + p.kind}}}};
-      break;
-  }
-  s["description"] = describe(p);
+json withRange(json s, const Range& r) {
+  if (r.min) s[r.minOpen ? "exclusiveMinimum" : "minimum"] = *r.min;
+  if (r.max) s[r.maxOpen ? "exclusiveMaximum" : "maximum"] = *r.max;
   return s;
 }
 
-json specSchema(const Spec& spec, bool isComponent) {
-  json properties = json::object();
-  json required = json::array();
-  if (isComponent) {
-    properties["type"] = {{"const", spec.name()}};
-    required.push_back("type");
+// Builds the schema of the root spec, collecting the definitions it refers to (component kinds and types,
+// the text form of each quantity) in `defs_`.
+class SchemaWriter {
+ public:
+  explicit SchemaWriter(const Catalog& catalog) : catalog_(catalog) {}
+
+  json defs() const { return defs_; }
+
+  void addKinds() {
+    for (const auto& [kindName, kind] : catalog_.kinds()) {
+      for (const auto& [typeName, spec] : kind.types) {
+        json typeSchema = specSchema(spec, true);
+        typeSchema["markdownDescription"] = markdownDescription(spec, kindName);
+        defs_[kindName + "." + typeName] = typeSchema;
+      }
+      defs_[kindName] = kindSchema(kind);
+    }
   }
-  for (const auto& p : spec.params()) {
-    properties[p.name] = valueSchema(p);
-    if (p.required && !p.defaultText && p.type != ParamType::SectionList && p.type != ParamType::ComponentList)
-      required.push_back(p.name);
+
+  json specSchema(const Spec& spec, bool isComponent) {
+    json properties = json::object();
+    json required = json::array();
+    if (isComponent) {
+      properties["type"] = {{"const", spec.name()}, {"description", "selects this component: " + spec.doc()}};
+      required.push_back("type");
+    }
+    for (const auto& p : spec.params()) {
+      properties[p.name] = valueSchema(p);
+      if (p.required && !p.defaultText && p.type != ParamType::SectionList && p.type != ParamType::ComponentList)
+        required.push_back(p.name);
+    }
+    json s = {{"type", "object"},
+              {"description", spec.doc()},
+              {"properties", properties},
+              {"additionalProperties", false}};
+    if (!required.empty()) s["required"] = required;
+    return s;
   }
-  json s = {{"type", "object"},
-            {"description", spec.doc()},
-            {"properties", properties},
-            {"additionalProperties", false}};
-  if (!required.empty()) s["required"] = required;
-  return s;
-}
+
+ private:
+  // A kind dispatches on `type` (a discriminator) instead of trying every type with oneOf: a validator then
+  // reports an unknown key or a bad value inside the one component meant, at its own path, and an unknown
+  // type at `type`, instead of "not valid under any of the given schemas" at the component.
+  json kindSchema(const ComponentKind& kind) const {
+    // An empty kind (nothing registered yet) accepts nothing, as the application does.
+    if (kind.types.empty()) return {{"not", json::object()}, {"description", kind.doc}};
+    json names = json::array(), typeDocs = json::array(), dispatch = json::array();
+    for (const auto& [typeName, spec] : kind.types) {
+      names.push_back(typeName);
+      typeDocs.push_back(spec.doc());
+      dispatch.push_back({{"if", {{"properties", {{"type", {{"const", typeName}}}}}, {"required", {"type"}}}},
+                          {"then", {{"$ref", "#/$defs/" + kind.name + "." + typeName}}}});
+    }
+    return {{"type", "object"},
+            {"description", kind.doc},
+            {"markdownDescription", markdownDescription(kind)},
+            {"properties", {{"type", {{"enum", names},
+                                      {"description", "the " + kind.name + " type"},
+                                      {"markdownEnumDescriptions", typeDocs}}}}},
+            {"required", {"type"}},
+            {"allOf", dispatch}};
+  }
+
+  // A real number: a JSON number in SI within the range, or, with a dimension, text with a unit of it.
+  json quantitySchema(const Dimension& d, const Range& r) {
+    const json plain = withRange({{"type", "number"}}, r);
+    if (d == Dimension::none()) return plain;
+    return {{"anyOf", {plain, {{"$ref", "#/$defs/" + quantityDef(d, signRule(r))}}}}};
+  }
+
+  std::string quantityDef(const Dimension& d, SignRule sign) {
+    const std::string bound =
+        sign == SignRule::Positive ? "positive" : sign == SignRule::NonNegative ? "non-negative" : "";
+    const std::string key = "quantity." + unitKey(d) + (bound.empty() ? "" : "." + bound);
+    if (!defs_.contains(key))
+      defs_[key] = {{"type", "string"},
+                    {"pattern", quantityPattern(d, sign)},
+                    {"description", "a " + (bound.empty() ? "" : bound + " ") + "number with an optional unit of "
+                                    "the dimension of " + d.siUnit()},
+                    {"patternErrorMessage", quantityMismatchMessage(d, bound)}};
+    return key;
+  }
+
+  static json vectorSchema(const json& component) {
+    return {{"anyOf",
+             {{{"type", "array"}, {"items", component}, {"minItems", 3}, {"maxItems", 3}}, {{"type", "string"}}}}};
+  }
+
+  // Integers are read as 64-bit: a larger count is an error in dpmapp, so it is one here too.
+  static json integerSchema(const Range& r) {
+    json s = withRange({{"type", "integer"}}, r);
+    if (!r.max) s["maximum"] = std::numeric_limits<std::int64_t>::max();
+    if (!r.min) s["minimum"] = std::numeric_limits<std::int64_t>::min();
+    return s;
+  }
+
+  // `radius: 1 mm` for {type: constant, value: 1 mm}: the plain form takes what the shorthand key takes.
+  const ParamSpec* shorthandKey(const ParamSpec& p) const {
+    if (p.type != ParamType::Component || p.shorthandType.empty()) return nullptr;
+    const Spec* type = catalog_.findType(p.kind, p.shorthandType);
+    return type ? type->find(p.shorthandKey) : nullptr;
+  }
+
+  json shorthandSchema(const ParamSpec& p) {
+    const ParamSpec* key = shorthandKey(p);
+    if (!key) return {{"type", {"number", "string"}}};
+    json s = valueSchema(*key);
+    for (const char* annotation : {"description", "markdownDescription", "default"}) s.erase(annotation);
+    return s;
+  }
+
+  json valueSchema(const ParamSpec& p) {
+    json s;
+    switch (p.type) {
+      case ParamType::Real: s = quantitySchema(p.dimension, p.range); break;
+      case ParamType::Integer: s = integerSchema(p.range); break;
+      case ParamType::Bool: s = {{"type", "boolean"}}; break;
+      case ParamType::String:
+      case ParamType::Name:
+      case ParamType::Reference: s = {{"type", "string"}}; break;
+      case ParamType::Choice: s = {{"enum", p.choices}}; break;
+      case ParamType::Vector3: s = vectorSchema(quantitySchema(p.dimension, p.range)); break;
+      case ParamType::RealList:
+        s = {{"anyOf",
+              {{{"type", "array"}, {"items", quantitySchema(p.dimension, p.range)}, {"minItems", 1}},
+               {{"type", "string"}}}}};
+        break;
+      case ParamType::VectorList:
+        s = {{"type", "array"}, {"items", vectorSchema(quantitySchema(p.dimension, p.range))}, {"minItems", 1}};
+        break;
+      // A number is a constant (range-checked); any text may be an expression in t, which only dpmapp parses.
+      case ParamType::RealFunction:
+        s = {{"anyOf", {withRange({{"type", "number"}}, p.range), {{"type", "string"}}}}};
+        break;
+      case ParamType::VectorFunction: s = vectorSchema({{"type", {"number", "string"}}}); break;
+      case ParamType::ReferenceList: {
+        json a = {{"type", "array"}, {"items", {{"type", "string"}}}};
+        a["minItems"] = 1;
+        if (p.exactCount) a["minItems"] = a["maxItems"] = *p.exactCount;
+        s = {{"anyOf", {a, {{"type", "string"}, {"minLength", 1}}}}};
+        break;
+      }
+      case ParamType::Section: s = specSchema(*p.section, false); break;
+      case ParamType::SectionList:
+        s = {{"type", {"array", "null"}}, {"items", specSchema(*p.section, false)}};
+        break;
+      case ParamType::Component:
+        s = {{"$ref", "#/$defs/" + p.kind}};
+        if (!p.shorthandType.empty()) s = {{"anyOf", {shorthandSchema(p), s}}};
+        break;
+      case ParamType::ComponentList:
+        s = {{"type", {"array", "null"}}, {"items", {{"$ref", "#/$defs/" + p.kind}}}};
+        break;
+    }
+    // A component with a shorthand describes the unit of its plain form (`radius: 1 mm`).
+    ParamSpec described = p;
+    if (const ParamSpec* key = shorthandKey(p)) described.dimension = key->dimension;
+    s["description"] = plainDescription(described);
+    s["markdownDescription"] = markdownDescription(described);
+    if (const auto d = defaultJson(p)) s["default"] = *d;
+    return s;
+  }
+
+  const Catalog& catalog_;
+  json defs_ = json::object();
+};
 
 }  // namespace
 
 json caseSchema(const Spec& rootSpec, const Catalog& catalog) {
-  json defs = json::object();
-  for (const auto& [kindName, kind] : catalog.kinds()) {
-    json choices = json::array();
-    for (const auto& [typeName, spec] : kind.types) {
-      defs[kindName + "." + typeName] = specSchema(spec, true);
-      choices.push_back({{"$ref", "#/$defs/" + kindName + "." + typeName}});
-    }
-    // An empty kind (nothing registered yet) accepts nothing, as the application does.
-    defs[kindName] = choices.empty() ? json{{"not", json::object()}, {"description", kind.doc}}
-                                     : json{{"oneOf", choices}, {"description", kind.doc}};
-  }
-  json schema = specSchema(rootSpec, false);
+  SchemaWriter writer(catalog);
+  writer.addKinds();
+  json schema = writer.specSchema(rootSpec, false);
   schema["$schema"] = "https://json-schema.org/draft/2020-12/schema";
-  schema["$id"] = "https://dpmapp.example/schema/case.schema.json";
+  schema["$id"] = kSchemaId;
   schema["title"] = "dpmapp case file";
-  schema["$defs"] = defs;
+  schema["markdownDescription"] =
+      rootSpec.doc() + "\n\nThe JSON Schema of dpmapp case files, generated by `dpmapp schema` from the component "
+                       "registry (schema/case.schema.json; editor setup: docs/editor-setup.md).";
+  schema["$defs"] = writer.defs();
   return schema;
 }
 
