@@ -26,6 +26,19 @@ add_test(NAME bad_case_corpus
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_cases/run_bad_cases.py $<TARGET_FILE:dpmapp>)
 set_tests_properties(bad_case_corpus PROPERTIES LABELS "cli" TIMEOUT 600)
 
+# The JSON Schema points at the right key for every YAML bad case (check-jsonschema, as in CI and editors);
+# tests/bad_cases/schema_errors.txt lists the keys, and why the others are beyond a schema.
+add_test(NAME bad_case_schema_errors
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/bad_cases/check_schema_errors.py
+                 ${PROJECT_SOURCE_DIR}/schema/case.schema.json)
+set_tests_properties(bad_case_schema_errors PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# What editors read from the schema: $id, descriptions with SI units, defaults the schema accepts, unit patterns.
+add_test(NAME schema_annotations
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_schema_annotations.py
+                 ${PROJECT_SOURCE_DIR}/schema/case.schema.json)
+set_tests_properties(schema_annotations PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # Every case in cases/ passes `dpmapp check` and an independent JSON Schema validator.
 add_test(NAME cases_validate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_cases.sh $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
