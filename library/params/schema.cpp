@@ -101,11 +101,13 @@ class SchemaWriter {
             {"allOf", dispatch}};
   }
 
-  // A real number: a JSON number in SI within the range, or, with a dimension, text with a unit of it.
+  // A real number: a JSON number in SI within the range, or, with a dimension, text with a unit of it. The
+  // text form comes first: editors using VS Code's JSON language service then report its patternErrorMessage
+  // for a bad unit rather than "Incorrect type. Expected number".
   json quantitySchema(const Dimension& d, const Range& r) {
     const json plain = withRange({{"type", "number"}}, r);
     if (d == Dimension::none()) return plain;
-    return {{"anyOf", {plain, {{"$ref", "#/$defs/" + quantityDef(d, signRule(r))}}}}};
+    return {{"anyOf", {{{"$ref", "#/$defs/" + quantityDef(d, signRule(r))}}, plain}}};
   }
 
   std::string quantityDef(const Dimension& d, SignRule sign) {
@@ -154,7 +156,10 @@ class SchemaWriter {
     switch (p.type) {
       case ParamType::Real: s = quantitySchema(p.dimension, p.range); break;
       case ParamType::Integer: s = integerSchema(p.range); break;
-      case ParamType::Bool: s = {{"type", "boolean"}}; break;
+      // dpmapp also reads yes/no/on/off, which YAML 1.2 (check-jsonschema, editors) leaves as text.
+      case ParamType::Bool:
+        s = {{"anyOf", {{{"type", "boolean"}}, {{"enum", {"true", "false", "yes", "no", "on", "off"}}}}}};
+        break;
       case ParamType::String:
       case ParamType::Name:
       case ParamType::Reference: s = {{"type", "string"}}; break;
