@@ -130,6 +130,10 @@ else()
 endif()
 set_tests_properties(${dpm_python_tests} PROPERTIES LABELS "cli" TIMEOUT 300)
 
+# The repository stands alone: nothing tracked refers to files outside it; the project has its LICENSE.
+add_test(NAME repository_stands_alone COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_standalone.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repository_stands_alone PROPERTIES LABELS "cli" TIMEOUT 60)
+
 # Every test above runs with TMPDIR=<build>/test-tmp, after test_tmp_reset and before test_tmp_clean: ctest
 # adds both to any selection of tests and starts the cleanup only once all of them are done, also under -j.
 get_property(dpm_script_tests DIRECTORY PROPERTY TESTS)
