@@ -5,6 +5,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -51,6 +52,23 @@ void installStopHandlers() {
 // What every run writes into its folder before the first step: the case as given and as understood.
 void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source) {
   writeFileAtomically(folder / ("case." + source.format), source.text);
+  writeFileAtomically(folder / "run.yaml", effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path));
+}
+
+// A restart may change the case (a later end_time, other outputs). The folder keeps the case the run started
+// with as case.<format>; each restart's case that differs from it goes to case_history/, named by the step it
+// continued from, and run.yaml is the effective case of the latest segment.
+void recordRestartCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source, long step) {
+  const fs::path original = folder / ("case." + source.format);
+  std::string originalText;
+  if (std::ifstream in(original, std::ios::binary); in) originalText.assign(std::istreambuf_iterator<char>(in), {});
+  if (!fs::exists(original)) {
+    writeFileAtomically(original, source.text);
+  } else if (originalText != source.text) {
+    fs::create_directories(folder / "case_history");
+    writeFileAtomically(folder / "case_history" / fmt::format("case_restart_{:012d}.{}", step, source.format),
+                        source.text);
+  }
   writeFileAtomically(folder / "run.yaml", effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path));
 }
 
@@ -162,7 +180,7 @@ int restart(const RunArguments& args, double baselineMemoryBytes) {
   RunOptions options = sessionRunOptions(args.session, baselineMemoryBytes);
   options.restart = &checkpoint;
   options.source = CaseSource::read(args.casePath);
-  recordCase(folder, loaded, options.source);
+  recordRestartCase(folder, loaded, options.source, checkpoint.step);
   return execute(plan, folder, options,
                  fmt::format("continuing from t = {:.6g} s (step {}) of", checkpoint.time, checkpoint.step));
 }

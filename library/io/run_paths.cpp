@@ -20,7 +20,8 @@ bool isPlainFileName(const std::string& name) {
 }
 
 const std::vector<std::string>& reservedRunFolderNames() {
-  static const std::vector<std::string> names = {"case.yaml", "case.xml", "run.yaml", "summary.json", "checkpoints"};
+  static const std::vector<std::string> names = {"case.yaml", "case.xml", "run.yaml", "summary.json", "checkpoints",
+                                                         "case_history"};
   return names;
 }
 

@@ -283,9 +283,19 @@ class StepsThenResume(unittest.TestCase):
         self.assertEqual(digest(checkpoints(folder)[-1])[0], step)
         return r
 
-    def assertSameFolder(self, folder, segments):
+    def assertSameFolder(self, folder, segments, started_with=None, restart_step=None):
+        """`started_with`: the case the run started with, when a restart changed it. The folder then keeps it as
+        case.yaml and the restart's case (the straight run's) as case_history/case_restart_<step>.yaml."""
         files = {p.relative_to(folder) for p in folder.rglob("*") if p.is_file()}
         expected = {p.relative_to(self.straight) for p in self.straight.rglob("*") if p.is_file()}
+        if started_with is not None:
+            history = pathlib.Path(f"case_history/case_restart_{restart_step:012d}.yaml")
+            with self.subTest("the case history"):
+                self.assertIn(history, files)
+                self.assertEqual((folder / "case.yaml").read_bytes(), started_with.read_bytes())
+                self.assertEqual((folder / history).read_bytes(), (self.straight / "case.yaml").read_bytes())
+            files -= {history, pathlib.Path("case.yaml")}
+            expected -= {pathlib.Path("case.yaml")}
         with self.subTest("the same files"):
             self.assertEqual(sorted(map(str, files - expected)), [], "files the straight run does not have")
             self.assertEqual(sorted(map(str, expected - files)), [], "files of the straight run missing")
@@ -358,13 +368,15 @@ class StepsThenResume(unittest.TestCase):
 
     def test_restart_with_steps_then_resume_equals_the_straight_run(self):
         folder = self.tmp / "restarted"
-        r = dpmapp("run", all_outputs_case(self.tmp, "0.03 s"), "-o", folder)
+        short = all_outputs_case(self.tmp, "0.03 s")
+        r = dpmapp("run", short, "-o", folder)
         self.assertEqual(r.returncode, 0, r.stderr)
         # The stop's checkpoint is among the newest `keep` at the end, unless the resumed run drops it.
         self.stop(folder, 4410, "run", self.case, "--restart", checkpoints(folder)[-1])
         self.assertEqual(dpmapp("resume", folder).returncode, 0)
         self.assertSameFolder(folder, [("start", 0, END_STEP // 2, "end"), ("restart", END_STEP // 2, 4410, "steps"),
-                                       ("restart", 4410, END_STEP, "end")])
+                                       ("restart", 4410, END_STEP, "end")], started_with=short,
+                              restart_step=END_STEP // 2)
 
     def test_sigterm_then_resume_equals_the_straight_run(self):
         folder = self.tmp / "signalled"
