@@ -45,11 +45,54 @@ void writeParticles(const Hdf5File& f, hid_t group, const ParticleStore& p) {
   f.writeColumn(group, "species", species, "1", "index of the particle's species in the case's species list (0-based)");
   f.writeColumn(group, "radius", radius, "m", "particle radius");
   f.writeColumn(group, "mass", mass, "kg", "particle mass");
+  std::vector<double> inertia(n);
+  for (std::size_t i = 0; i < n; ++i) inertia[i] = 1.0 / p.invInertia[i];
+  f.writeColumn(group, "moment_of_inertia", inertia, "kg m^2", "moment of inertia about any axis through the centre (a sphere)");
   f.writeVectors(group, "position", owned(p.position), "m", "centre of the particle");
   f.writeVectors(group, "velocity", owned(p.velocity), "m/s", "velocity of the centre");
   f.writeVectors(group, "angular_velocity", owned(p.angularVelocity), "rad/s", "angular velocity");
   f.writeVectors(group, "force", owned(p.force), "N", "total force on the particle (contacts and gravity)");
   f.writeVectors(group, "torque", owned(p.torque), "N m", "total torque on the particle about its centre");
+}
+
+// The walls' state in a snapshot, one row per wall in the case's order: where each is, how it moves, and the
+// force and torque the particles exerted on it in the last step.
+void writeWalls(const Hdf5File& f, hid_t snapshot, const std::vector<std::unique_ptr<Wall>>& walls) {
+  const H5Handle group = f.createGroup(snapshot, "walls");
+  const std::size_t n = walls.size();
+  std::vector<Vec3> reference(n), velocity(n), angularVelocity(n), force(n), torque(n), axisX(n), axisY(n), axisZ(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Wall& w = *walls[k];
+    reference[k] = w.reference();
+    velocity[k] = w.velocity();
+    angularVelocity[k] = w.angularVelocity();
+    force[k] = w.force;
+    torque[k] = w.torque;
+    axisX[k] = w.rotation().col(0), axisY[k] = w.rotation().col(1), axisZ[k] = w.rotation().col(2);
+  }
+  const hid_t g = group.get();
+  f.writeVectors(g, "reference", reference, "m", "the wall's reference point (its origin as declared, moved with it)");
+  f.writeVectors(g, "velocity", velocity, "m/s", "velocity of the reference point");
+  f.writeVectors(g, "angular_velocity", angularVelocity, "rad/s", "angular velocity about the reference point");
+  f.writeVectors(g, "body_x", axisX, "1", "the wall's body x axis in the world frame (first column of its rotation)");
+  f.writeVectors(g, "body_y", axisY, "1", "the wall's body y axis in the world frame");
+  f.writeVectors(g, "body_z", axisZ, "1", "the wall's body z axis in the world frame");
+  f.writeVectors(g, "force", force, "N", "force the particles exerted on the wall in the last step");
+  f.writeVectors(g, "torque", torque, "N m", "torque the particles exerted on the wall about its reference point");
+}
+
+// The case's species, once per file: /species/<index> with the material's name and properties as attributes.
+void writeSpecies(const Hdf5File& f, const SpeciesTable& species) {
+  const H5Handle group = f.createGroup(f.root(), "species");
+  for (int k = 0; k < species.size(); ++k) {
+    const Species& s = species[k];
+    const H5Handle one = f.createGroup(group.get(), groupName(static_cast<std::uint64_t>(k)));
+    f.setAttribute(one.get(), "name", s.name);
+    f.setAttribute(one.get(), "density", s.density);
+    f.setAttribute(one.get(), "youngs_modulus", s.youngsModulus);
+    f.setAttribute(one.get(), "poisson_ratio", s.poissonRatio);
+    f.setAttribute(one.get(), "rigid", std::int32_t{s.rigid ? 1 : 0});
+  }
 }
 
 void writeContacts(const Hdf5File& f, hid_t snapshot, const std::vector<ContactRecord>& contacts) {
@@ -106,12 +149,14 @@ class Hdf5Output final : public Output {
   void write(const Simulation& s) override {
     if (!schedule_.claim(s.steps())) return;
     Hdf5File f = Hdf5File::openForAppend(path_);
+    if (count_ == 0) writeSpecies(f, s.species());  // the first snapshot; a resumed run has it already
     {
       const H5Handle snapshots = f.openGroup(f.root(), "snapshots");
       const H5Handle group = f.createGroup(snapshots.get(), groupName(count_));
       f.setAttribute(group.get(), "time", s.time());
       f.setAttribute(group.get(), "step", std::int64_t{s.steps()});
       writeParticles(f, group.get(), s.particles());
+      writeWalls(f, group.get(), s.walls());
       if (contacts_) writeContacts(f, group.get(), s.contactRecords());
     }
     // Last: a snapshot counts once /time and /step list it.

@@ -50,6 +50,8 @@ class Wall {
   // Velocity of the wall's material point at x.
   Vec3 velocityAt(const Vec3& x) const { return velocity_ + angularVelocity_.cross(x - reference_); }
   const Vec3& angularVelocity() const { return angularVelocity_; }
+  const Vec3& velocity() const { return velocity_; }  // of the reference point
+  const Eigen::Matrix3d& rotation() const { return rotation_; }  // body frame to world frame
   // Moves the wall from time t to t + dt (midpoint rule for both translation and rotation).
   void advance(double t, double dt);
   virtual SurfaceMesh surface(const Box& view) const = 0;

@@ -60,16 +60,19 @@ class ArrayGroup:
 
 
 class Snapshot(ArrayGroup):
-    """One snapshot: its particles (`id`, `species`, `radius`, `mass`, `position`, `velocity`,
-    `angular_velocity`, `force`, `torque`), rows in storage order (match snapshots by `id`), and its
-    contacts (an ArrayGroup, or None if the output was written with `contacts: false`)."""
+    """One snapshot: its particles (`id`, `species`, `radius`, `mass`, `moment_of_inertia`, `position`,
+    `velocity`, `angular_velocity`, `force`, `torque`), rows in storage order (match snapshots by `id`), its
+    contacts (an ArrayGroup, or None if the output was written with `contacts: false`) and its walls (an
+    ArrayGroup, one row per wall of the case: `reference`, `velocity`, `force`, ...; None in files written
+    before walls were recorded)."""
 
-    def __init__(self, index, time, step, arrays, units, descriptions, contacts):
+    def __init__(self, index, time, step, arrays, units, descriptions, contacts, walls=None):
         super().__init__(arrays, units, descriptions)
         self.index = index
         self.time = time
         self.step = step
         self.contacts = contacts
+        self.walls = walls
 
     def __repr__(self):
         contacts = "no contacts" if self.contacts is None else f"{len(self.contacts)} contacts"
@@ -130,8 +133,9 @@ class SnapshotFile:
             group = f["snapshots"][f"{k:06d}"]
             arrays, units, descriptions = _read_group(group)
             contacts = ArrayGroup(*_read_group(group["contacts"])) if "contacts" in group else None
+            walls = ArrayGroup(*_read_group(group["walls"])) if "walls" in group else None
             return Snapshot(k, float(group.attrs["time"]), int(group.attrs["step"]), arrays, units, descriptions,
-                            contacts)
+                            contacts, walls)
 
     def __repr__(self):
         return f"<SnapshotFile {self.path}: {len(self)} snapshots>"

@@ -10,9 +10,9 @@ if ! git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
 fi
 found=$(git ls-files -z | xargs -0 grep -lIE "$pattern" -- 2>/dev/null || true)
 if [ -n "$found" ]; then
-  echo "these files refer to ../shared, which a clone of the repository does not have:"
+  echo "these files refer to the shared folder beside the development tree, which a clone does not have:"
   echo "$found"
   exit 1
 fi
 test -f LICENSE || { echo "no LICENSE file"; exit 1; }
-echo "ok: no tracked file refers to ../shared; LICENSE present"
+echo "ok: no tracked file refers to the shared folder; LICENSE present"

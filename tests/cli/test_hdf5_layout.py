@@ -69,6 +69,7 @@ PARTICLE_DATASETS = {  # name: (unit, dtype, columns)
     "species": ("1", np.int32, None),
     "radius": ("m", np.float64, None),
     "mass": ("kg", np.float64, None),
+    "moment_of_inertia": ("kg m^2", np.float64, None),
     "position": ("m", np.float64, 3),
     "velocity": ("m/s", np.float64, 3),
     "angular_velocity": ("rad/s", np.float64, 3),
@@ -86,6 +87,9 @@ CONTACT_DATASETS = {
     "overlap": ("m", np.float64, None),
 }
 WALLS = 5
+WALL_DATASETS = {name: (unit, np.float64, 3) for name, unit in (
+    ("reference", "m"), ("velocity", "m/s"), ("angular_velocity", "rad/s"), ("body_x", "1"), ("body_y", "1"),
+    ("body_z", "1"), ("force", "N"), ("torque", "N m"))}
 
 
 class Hdf5Layout(unittest.TestCase):
@@ -234,6 +238,38 @@ class Hdf5Layout(unittest.TestCase):
             scale = np.abs(s["mass"][:]).max() * 9.81
             np.testing.assert_allclose(s["force"][:], expected, rtol=0, atol=1e-9 * scale,
                                        err_msg=f"snapshot {s.name}")
+
+    def test_species_table_and_moments_of_inertia_match_the_case(self):
+        species = self.file["species"]
+        self.assertEqual([species[k].attrs["name"] for k in sorted(species)], ["smooth", "glass"])
+        for k in sorted(species):
+            self.assertEqual(float(species[k].attrs["density"]), 2500.0)
+            self.assertEqual(int(species[k].attrs["rigid"]), 0)
+        for s in self.snapshots:  # a solid sphere: I = (2/5) m r^2
+            r, m = s["radius"][:], s["mass"][:]
+            np.testing.assert_allclose(s["moment_of_inertia"][:], 0.4 * m * r * r, rtol=1e-12)
+            np.testing.assert_allclose(m, 2500 * 4 / 3 * np.pi * r ** 3, rtol=1e-12)
+
+    def test_wall_state_matches_the_case_and_carries_the_weight(self):
+        points = np.array([[0, 0, 0], [0, 0, 0], [5e-3, 0, 0], [0, 0, 0], [0, 5e-3, 0]])  # the case's walls
+        for s in self.snapshots:
+            w = s["walls"]
+            for name, (unit, dtype, columns) in WALL_DATASETS.items():
+                self.check_dataset(w, name, unit, dtype, columns, WALLS)
+            np.testing.assert_allclose(w["reference"][:], points, atol=1e-15)
+            np.testing.assert_array_equal(w["velocity"][:], 0)  # none of them moves
+            np.testing.assert_array_equal(w["body_x"][:], np.tile([1.0, 0, 0], (WALLS, 1)))
+            np.testing.assert_array_equal(w["body_z"][:], np.tile([0, 0, 1.0], (WALLS, 1)))
+        last = self.snapshots[-1]
+        weight = last["mass"][:].sum() * 9.81
+        # At rest the floor (wall 0) carries the weight: the particles push it down by m g.
+        self.assertAlmostEqual(-last["walls/force"][0, 2] / weight, 1.0, delta=0.01)
+        # And each wall's force is the reaction to its contacts' forces on the particles.
+        c = last["contacts"]
+        for k in range(WALLS):
+            mine = c["wall"][:] == k
+            on_particles = (c["normal_force"][:] + c["tangential_force"][:])[mine].sum(axis=0)
+            np.testing.assert_allclose(last["walls/force"][k], -on_particles, atol=1e-9 * weight)
 
     def test_walls_carry_the_weight_at_rest(self):
         last = self.snapshots[-1]

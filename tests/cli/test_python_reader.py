@@ -81,8 +81,10 @@ outputs:
 
 
 # docs/output-layout.md, "Particle datasets" and "Contact datasets": the unit of each.
-PARTICLE_UNITS = {"id": "1", "species": "1", "radius": "m", "mass": "kg", "position": "m", "velocity": "m/s",
-                  "angular_velocity": "rad/s", "force": "N", "torque": "N m"}
+PARTICLE_UNITS = {"id": "1", "species": "1", "radius": "m", "mass": "kg", "moment_of_inertia": "kg m^2",
+                  "position": "m", "velocity": "m/s", "angular_velocity": "rad/s", "force": "N", "torque": "N m"}
+WALL_UNITS = {"reference": "m", "velocity": "m/s", "angular_velocity": "rad/s", "body_x": "1", "body_y": "1",
+              "body_z": "1", "force": "N", "torque": "N m"}
 CONTACT_UNITS = {"first": "1", "second": "1", "wall": "1", "point": "m", "normal": "1", "normal_force": "N",
                  "tangential_force": "N", "overlap": "m"}
 # docs/output-layout.md, "CSV": energy_series columns.
@@ -190,6 +192,7 @@ class PythonReader(unittest.TestCase):
         for s in self.snapshots:
             self.assertEqual(s.units, PARTICLE_UNITS)
             self.assertEqual(s.contacts.units, CONTACT_UNITS)
+            self.assertEqual(s.walls.units, WALL_UNITS)
             self.assertTrue(all(s.descriptions.values()), "every dataset has a description")
         self.assertEqual(self.opened.snapshots().time_unit, "s")
         self.assertEqual(self.opened.series("energy").units, ENERGY_UNITS)

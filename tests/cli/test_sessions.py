@@ -26,7 +26,25 @@ import unittest
 
 DPMAPP = pathlib.Path(sys.argv[1]).resolve()
 ROOT = pathlib.Path(sys.argv[2]).resolve()
-SETTLING = ROOT / "cases/settling.yaml"  # 1,000 particles, 46,066 steps
+# cases/settling.yaml made small enough for the sanitizer build: 200 particles for 0.05 s (about 15,000 steps;
+# the number, END_STEP, is taken from a complete run in setUpModule).
+SMALL_SETTLING = (ROOT / "cases/settling.yaml").read_text().replace("count: 1000", "count: 200").replace(
+    "end_time: 0.05 s", "end_time: 0.05 s").replace("end_time: 0.15 s", "end_time: 0.05 s")
+END_STEP = None
+
+
+def setUpModule():
+    global END_STEP
+    tmp = pathlib.Path(tempfile.mkdtemp(prefix="dpm_sessions_steps_"))
+    try:
+        case = tmp / "settling.yaml"
+        case.write_text(SMALL_SETTLING)
+        r = dpmapp("run", case, "-o", tmp / "run")
+        assert r.returncode == 0, r.stderr
+        END_STEP = json.loads((tmp / "run/summary.json").read_text())["time"]["steps"]
+        assert END_STEP > 2000, END_STEP  # the tests below stop at 1,000
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def dpmapp(*args, timeout=300):
@@ -46,9 +64,11 @@ def wait_for(predicate, seconds=60):
     return False
 
 
-def settling_with_energy(folder):
-    text = SETTLING.read_text().replace("stages:", "  - {type: energy_series, every_steps: 100}\n\nstages:")
-    path = folder / "settling_energy.yaml"
+def settling(folder, energy=False):
+    text = SMALL_SETTLING
+    if energy:
+        text = text.replace("stages:", "  - {type: energy_series, every_steps: 100}\n\nstages:")
+    path = folder / ("settling_energy.yaml" if energy else "settling.yaml")
     path.write_text(text)
     return path
 
@@ -87,7 +107,7 @@ class Sessions(unittest.TestCase):
         self.addCleanup(shutil.rmtree, self.tmp, ignore_errors=True)
 
     def test_second_resume_of_a_running_folder_is_refused(self):
-        case = settling_with_energy(self.tmp)
+        case = settling(self.tmp, energy=True)
         folder = self.tmp / "run"
         self.assertEqual(dpmapp("run", case, "-o", folder, "--steps", 1000).returncode, 0)
         with open(self.tmp / "first.log", "w") as log:
@@ -103,14 +123,15 @@ class Sessions(unittest.TestCase):
                 self.assertEqual(first.wait(timeout=300), 0)
             finally:
                 first.kill()
-        # One run wrote the series: each row once, in order: steps 0, 100, ..., 46000 and the last, 46066.
+        # One run wrote the series: each row once, in order: steps 0, 100, ... and the last.
+        self.assertEqual(json.loads((folder / "summary.json").read_text())["time"]["steps"], END_STEP)
         rows = (folder / "energy.csv").read_text().splitlines()[1:]
         steps = [int(r.split(",")[0]) for r in rows]
-        self.assertEqual(steps, list(range(0, 46066, 100)) + [46066])
+        self.assertEqual(steps, list(range(0, END_STEP, 100)) + [END_STEP])
 
     def test_lock_of_a_killed_run_does_not_block_a_resume(self):
         folder = self.tmp / "run"
-        self.assertEqual(dpmapp("run", SETTLING, "-o", folder, "--steps", 500).returncode, 0)
+        self.assertEqual(dpmapp("run", settling(self.tmp), "-o", folder, "--steps", 500).returncode, 0)
         with open(self.tmp / "killed.log", "w") as log:
             killed = start("resume", folder, log=log)
             self.assertTrue(wait_for(lambda: "particles," in (self.tmp / "killed.log").read_text()))
@@ -143,16 +164,16 @@ class Sessions(unittest.TestCase):
 
     def test_batch_log_has_the_summary_first_and_progress_after_a_restart(self):
         folder = self.tmp / "run"
-        stop = 41000  # most of the 46,066 steps done before the restart
-        r = dpmapp("run", SETTLING, "-o", folder, "--steps", stop)
+        stop = END_STEP // 2  # half the steps done before the restart
+        r = dpmapp("run", settling(self.tmp), "-o", folder, "--steps", stop)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(json.loads((folder / "summary.json").read_text())["status"], "stopped")
         log_path = self.tmp / "resume.log"
         with open(log_path, "w") as log:
-            resumed = start("resume", folder, "--progress-every", "0.2", log=log)
+            resumed = start("resume", folder, "--progress-every", "0.1", log=log)
             try:
                 # Written while the run steps, not at exit (stdout into a file is line-buffered).
-                self.assertTrue(wait_for(lambda: "1000 particles, 5 walls" in log_path.read_text()))
+                self.assertTrue(wait_for(lambda: "200 particles, 5 walls" in log_path.read_text()))
                 self.assertIsNone(resumed.poll(), "the summary must appear while the run is still going")
                 self.assertEqual(resumed.wait(timeout=300), 0)
             finally:
@@ -162,16 +183,16 @@ class Sessions(unittest.TestCase):
                            r"particle-steps/s", text)
         self.assertTrue(lines, text)
         for percent, step, wall, rate in lines:
-            # The rate is of this segment's steps: 1000 particles times (step - 41000) in `wall` seconds.
-            # (Counted from step 0, as before, it would be 8 to 40 times larger here.)
-            done = 1000 * (int(step) - stop)
-            self.assertLessEqual(float(rate) * float(wall), 1.5 * done + 1000 * 2000, (step, wall, rate))
-            self.assertGreater(float(percent), 100 * stop / 46066 - 1)
+            # The rate is of this segment's steps: 200 particles times (step - stop) in `wall` seconds.
+            # (Counted from step 0, as before, it would be 2 to 20 times larger here: more than the bound.)
+            done = 200 * (int(step) - stop)
+            self.assertLessEqual(float(rate) * float(wall), 1.5 * done + 200 * 500, (step, wall, rate))
+            self.assertGreater(float(percent), 100 * stop / END_STEP - 1)
         self.assertEqual(json.loads((folder / "summary.json").read_text())["status"], "complete")
 
     def test_resuming_a_complete_run_changes_nothing(self):
         folder = self.tmp / "run"
-        self.assertEqual(dpmapp("run", SETTLING, "-o", folder, "--steps", 46066).returncode, 0)
+        self.assertEqual(dpmapp("run", settling(self.tmp), "-o", folder, "--steps", END_STEP).returncode, 0)
         summary = (folder / "summary.json").read_bytes()
         self.assertEqual(json.loads(summary)["status"], "complete")
         before = sorted(p.name for p in folder.rglob("*"))
