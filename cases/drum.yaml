@@ -6,9 +6,9 @@
 # The bed starts as an FCC lattice in the square inscribed in the drum's lower half, collapses, and is turned.
 #
 # Physics: Hertz contacts with Mindlin friction. Young's modulus is softened from glass's 63 GPa to 10 MPa (the
-# time step scales as E^(-2/5): 1.7e-7 s at 63 GPa, 5.8e-6 s here, 33 times fewer steps); the overlaps stay
-# below 0.1% of d, so the angle of repose does not move (docs/stiffness-guide.md measures it from 0.1 MPa to
-# 1 GPa). The end plates are plane walls spinning about the drum's axis: their surface velocity drags the beads
+# time step scales as E^(-2/5): 1.7e-7 s at 63 GPa, 5.8e-6 s here, 33 times fewer steps); the mean overlap
+# is 0.13% of d (the largest 0.6%), and the angle of repose does not move (docs/stiffness-guide.md measures
+# it from 0.1 MPa to 1 GPa). The end plates are plane walls spinning about the drum's axis: their surface velocity drags the beads
 # like the cylinder's (a plate that did not turn would be a drum between fixed glass walls, another common set-up).
 #
 # Size and cost: 768 beads, 1.5 s (0.7 of a turn; the surface angle is steady from ~0.5 s), 260,000 steps:
