@@ -1,6 +1,9 @@
 #include "params/schema.hpp"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <regex>
 
@@ -233,8 +236,21 @@ json treeToJson(const Node& node) {
     case Node::Kind::Null: return nullptr;
     case Node::Kind::Scalar:
       if (node.quoted) return node.scalar;
-      if (std::regex_match(node.scalar, integer)) return std::stoll(node.scalar);
-      if (std::regex_match(node.scalar, real)) return std::stod(node.scalar);
+      // Beyond the range of a 64-bit integer or of a double, a number stays the text it is: JSON has no
+      // infinity, and a validator then reports the key (a count too large) instead of the converter failing.
+      if (std::regex_match(node.scalar, integer) || std::regex_match(node.scalar, real)) {
+        const char* text = node.scalar.c_str();
+        char* end = nullptr;
+        errno = 0;
+        if (std::regex_match(node.scalar, integer)) {
+          const long long value = std::strtoll(text, &end, 10);
+          if (errno == 0) return value;
+          errno = 0;
+        }
+        const double value = std::strtod(text, &end);
+        if (errno == 0 && std::isfinite(value)) return value;
+        return node.scalar;
+      }
       if (node.scalar == "true") return true;
       if (node.scalar == "false") return false;
       return node.scalar;

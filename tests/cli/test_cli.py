@@ -53,6 +53,20 @@ class Cli(unittest.TestCase):
         case.write_text(TINY.replace("TIME_STEP", time_step))
         return case
 
+    def test_convert_keeps_numbers_beyond_range_as_text(self):
+        # A count past 64 bits and a real past a double: convert must print JSON, never abort.
+        case = self.tmp / "huge.yaml"
+        case.write_text("simulation: {end_time: 1e999, seed: 99999999999999999999999}\nspecies: [{name: g, density: 12}]\n")
+        run = dpmapp("convert", case)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        tree = json.loads(run.stdout)
+        self.assertEqual(tree["simulation"]["end_time"], "1e999")
+        self.assertAlmostEqual(tree["simulation"]["seed"] / 1e23, 1.0, places=12)  # past 64 bits: a double
+        self.assertEqual(tree["species"][0]["density"], 12)
+        overflow = dpmapp("convert", ROOT / "tests/bad_cases/out_of_range_count_overflow.yaml")
+        self.assertEqual(overflow.returncode, 0, overflow.stderr)
+        json.loads(overflow.stdout)
+
     def test_version_names_the_release_and_the_revision(self):
         run = dpmapp("--version")
         self.assertEqual(run.returncode, 0, run.stderr)
