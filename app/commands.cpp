@@ -102,12 +102,15 @@ int docCommand(const std::string& kind, const std::string& type, bool markdown) 
   const ComponentKind* k = catalog().findKind(kind);
   if (!k) {
     if (const ParamSpec* key = topLevelKey(kind)) return docTopLevel(*key, type);
-    std::vector<std::string> names = caseSpec().keys();
-    for (const auto& [name, info] : catalog().kinds()) names.push_back(name);
+    const std::vector<std::string> sections = caseSpec().keys();
+    std::vector<std::string> kinds;
+    for (const auto& [name, info] : catalog().kinds()) kinds.push_back(name);
+    std::vector<std::string> names = sections;
+    names.insert(names.end(), kinds.begin(), kinds.end());
     const std::string suggestion = closestMatch(kind, names);
     fmt::print(stderr, "unknown section or kind '{}'{}; sections: {}; kinds: {}\n", kind,
-               suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?", fmt::join(caseSpec().keys(), ", "),
-               fmt::join(std::vector<std::string>(names.begin() + static_cast<long>(caseSpec().keys().size()), names.end()), ", "));
+               suggestion.empty() ? "" : "; did you mean '" + suggestion + "'?", fmt::join(sections, ", "),
+               fmt::join(kinds, ", "));
     return kUsage;
   }
   if (type.empty()) {

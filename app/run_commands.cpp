@@ -5,7 +5,6 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -60,11 +59,9 @@ void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSour
 // continued from, and run.yaml is the effective case of the latest segment.
 void recordRestartCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source, long step) {
   const fs::path original = folder / ("case." + source.format);
-  std::string originalText;
-  if (std::ifstream in(original, std::ios::binary); in) originalText.assign(std::istreambuf_iterator<char>(in), {});
   if (!fs::exists(original)) {
     writeFileAtomically(original, source.text);
-  } else if (originalText != source.text) {
+  } else if (CaseSource::read(original.string()).text != source.text) {
     fs::create_directories(folder / "case_history");
     writeFileAtomically(folder / "case_history" / fmt::format("case_restart_{:012d}.{}", step, source.format),
                         source.text);

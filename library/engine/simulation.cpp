@@ -69,7 +69,9 @@ void Simulation::step() {
   // is rebuilt (the pairs' indices refer to the store as it was before the change: keep its ids).
   bool changed = false;
   // Only when the list is rebuilt anyway: a scene whose particles stay inside pays nothing per step.
-  const bool checkDomain = moved && settings_.outsideDomain != OutsideDomain::Warn;
+  const auto& periodic = settings_.topology.periodic;
+  const bool closedFace = !(periodic[0] && periodic[1] && periodic[2]);
+  const bool checkDomain = moved && closedFace && settings_.outsideDomain != OutsideDomain::Warn;
   if (!runBoundaries_.empty() || !runInserters_.empty() || checkDomain) {
     idsBefore_ = particles_.id;
     changed = applyRunTimeChanges(dt, checkDomain);

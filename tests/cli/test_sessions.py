@@ -29,7 +29,7 @@ ROOT = pathlib.Path(sys.argv[2]).resolve()
 # cases/settling.yaml made small enough for the sanitizer build: 200 particles for 0.05 s (about 15,000 steps;
 # the number, END_STEP, is taken from a complete run in setUpModule).
 SMALL_SETTLING = (ROOT / "cases/settling.yaml").read_text().replace("count: 1000", "count: 200").replace(
-    "end_time: 0.05 s", "end_time: 0.05 s").replace("end_time: 0.15 s", "end_time: 0.05 s")
+    "end_time: 0.15 s", "end_time: 0.05 s")
 END_STEP = None
 
 

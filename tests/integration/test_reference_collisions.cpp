@@ -216,12 +216,10 @@ TEST(ReferenceCollisions, ClampedLinearDashpotNeverPullsAndEndsWhereTheForceVani
   const double wt = kPi - std::atan(2 * eta * w / (w * w - eta * eta)), tStar = wt / w;
   const double clamped = std::exp(-eta * tStar) * (-std::cos(wt) + eta / w * std::sin(wt));
   const double dt = tc / 400, v = 0.1;
-  char law[200];
-  std::snprintf(law, sizeof law, "{type: linear_spring_dashpot, stiffness: %.17g, damping: %.17g, clamp_tensile: %s}",
-                k, g, "%s");
   for (const bool clamp : {false, true}) {
     char text[200];
-    std::snprintf(text, sizeof text, law, clamp ? "true" : "false");
+    std::snprintf(text, sizeof text, "{type: linear_spring_dashpot, stiffness: %.17g, damping: %.17g, clamp_tensile: %s}",
+                  k, g, clamp ? "true" : "false");
     RunPlan plan = test::planFromYaml("clamp", wallCase(text, dt, v));
     Simulation& s = *plan.simulation;
     double leastForce = 0, forceEnd = -1;
