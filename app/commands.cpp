@@ -27,11 +27,12 @@ int reportCaseError(const CaseError& e) {
   return kInvalidCase;
 }
 
-int checkCommand(const std::vector<std::string>& cases, const BuildLimits& limits) {
+int checkCommand(const std::vector<std::string>& cases, const std::vector<std::string>& overrides,
+                 const BuildLimits& limits) {
   int worst = kOk;
   for (const auto& path : cases) {
     try {
-      const LoadedCase loaded = loadCase(path);
+      const LoadedCase loaded = loadCase(path, overrides);
       const RunPlan plan = buildRun(loaded, limits);
       fmt::print("{}: ok\n", path);
       for (const auto& note : plan.notes) fmt::print("  {}\n", note);

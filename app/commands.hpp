@@ -30,6 +30,7 @@ struct RunArguments {
   std::string outputFolder;  // empty: ./<name>_output
   bool overwrite = false;
   std::string restartFrom;   // a checkpoint file: continue from it (the case may change only safe keys)
+  std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the case in order
   SessionOptions session;
 };
 
@@ -41,7 +42,8 @@ int runCommand(const RunArguments& args);
 int resumeCommand(const std::string& folder, const SessionOptions& session);
 // Prints what a checkpoint holds (JSON), including a digest of the simulation state.
 int inspectCommand(const std::string& checkpoint);
-int checkCommand(const std::vector<std::string>& cases, const BuildLimits& limits);
+int checkCommand(const std::vector<std::string>& cases, const std::vector<std::string>& overrides,
+                 const BuildLimits& limits);
 int schemaCommand();
 int listCommand();
 int docCommand(const std::string& kind, const std::string& type, bool markdown);

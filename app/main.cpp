@@ -47,6 +47,10 @@ int dispatch(int argc, char** argv) {
                      "continue from this checkpoint, in its run folder; the case may change only end_time, outputs, "
                      "stages and checkpoint")
       ->check(CLI::ExistingFile);
+  const std::string setHelp =
+      "replace a value of the case, e.g. --set simulation.end_time=2s or --set species[glass].density=2600kg/m^3 "
+      "(repeatable; list items by index from 0 or by name; the value is YAML); kept in the checkpoint for resume";
+  runCmd->add_option("--set", run.overrides, setHelp)->allow_extra_args(false);
 
   std::string resumeFolder;
   dpm::app::SessionOptions resume;
@@ -65,6 +69,8 @@ int dispatch(int argc, char** argv) {
   auto* checkCmd = cli.add_subcommand("check", "validate case files without running them");
   checkCmd->add_option("cases", checkCases, "case files")->required();
   checkCmd->add_option("--max-memory", maxMemory, maxMemoryHelp);
+  std::vector<std::string> checkOverrides;
+  checkCmd->add_option("--set", checkOverrides, setHelp)->allow_extra_args(false);
 
   auto* schemaCmd = cli.add_subcommand("schema", "print the JSON Schema of case files");
   auto* listCmd = cli.add_subcommand("list", "list the kinds of components and their types");
@@ -101,7 +107,7 @@ int dispatch(int argc, char** argv) {
   if (*runCmd) return runCommand(run);
   if (*resumeCmd) return resumeCommand(resumeFolder, resume);
   if (*inspectCmd) return inspectCommand(inspectFile);
-  if (*checkCmd) return checkCommand(checkCases, limits);
+  if (*checkCmd) return checkCommand(checkCases, checkOverrides, limits);
   if (*schemaCmd) return schemaCommand();
   if (*listCmd) return listCommand();
   if (*docCmd) return docCommand(kind, type, markdown);

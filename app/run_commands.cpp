@@ -48,25 +48,36 @@ void installStopHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+// The case as understood (every default written out), with the command-line overrides it includes.
+std::string effectiveCase(const LoadedCase& loaded, const CaseSource& source) {
+  std::string header;
+  for (const auto& o : source.overrides) header += "# with --set " + o + "\n";
+  return header + effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path);
+}
+
 // What every run writes into its folder before the first step: the case as given and as understood.
 void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source) {
   writeFileAtomically(folder / ("case." + source.format), source.text);
-  writeFileAtomically(folder / "run.yaml", effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path));
+  writeFileAtomically(folder / "run.yaml", effectiveCase(loaded, source));
 }
 
 // A restart may change the case (a later end_time, other outputs). The folder keeps the case the run started
 // with as case.<format>; each restart's case that differs from it goes to case_history/, named by the step it
-// continued from, and run.yaml is the effective case of the latest segment.
-void recordRestartCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source, long step) {
+// continued from (with a header naming its --set overrides), and run.yaml is the effective case of the latest
+// segment.
+void recordRestartCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source,
+                       const CheckpointContents& from) {
   const fs::path original = folder / ("case." + source.format);
   if (!fs::exists(original)) {
     writeFileAtomically(original, source.text);
-  } else if (CaseSource::read(original.string()).text != source.text) {
+  } else if (CaseSource::read(original.string()).text != source.text || from.caseOverrides != source.overrides) {
+    std::string header;
+    for (const auto& o : source.overrides) header += (source.format == "xml" ? "<!-- with --set " + o + " -->\n" : "# with --set " + o + "\n");
     fs::create_directories(folder / "case_history");
-    writeFileAtomically(folder / "case_history" / fmt::format("case_restart_{:012d}.{}", step, source.format),
-                        source.text);
+    writeFileAtomically(folder / "case_history" / fmt::format("case_restart_{:012d}.{}", from.step, source.format),
+                        header + source.text);
   }
-  writeFileAtomically(folder / "run.yaml", effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path));
+  writeFileAtomically(folder / "run.yaml", effectiveCase(loaded, source));
 }
 
 // The run folder's lock, or a message naming who holds it (and nothing).
@@ -171,13 +182,14 @@ int restart(const RunArguments& args, double baselineMemoryBytes) {
   }
   const auto lock = lockRunFolder(folder);
   if (!lock) return kUsage;
-  const LoadedCase loaded = loadCase(args.casePath);
+  const LoadedCase loaded = loadCase(args.casePath, args.overrides);
   checkRestartCompatible(loaded, checkpoint);
   RunPlan plan = buildRun(loaded, args.session.limits);
   RunOptions options = sessionRunOptions(args.session, baselineMemoryBytes);
   options.restart = &checkpoint;
   options.source = CaseSource::read(args.casePath);
-  recordRestartCase(folder, loaded, options.source, checkpoint.step);
+  options.source.overrides = args.overrides;
+  recordRestartCase(folder, loaded, options.source, checkpoint);
   return execute(plan, folder, options,
                  fmt::format("continuing from t = {:.6g} s (step {}) of", checkpoint.time, checkpoint.step));
 }
@@ -188,7 +200,7 @@ int runCommand(const RunArguments& args) {
   return guarded([&] {
     const double baseline = residentMemoryBytes();
     if (!args.restartFrom.empty()) return restart(args, baseline);
-    const LoadedCase loaded = loadCase(args.casePath);
+    const LoadedCase loaded = loadCase(args.casePath, args.overrides);
     RunPlan plan = buildRun(loaded, args.session.limits);
     const fs::path folder = args.outputFolder.empty() ? fs::path(plan.name + "_output") : fs::path(args.outputFolder);
     const bool replace = fs::exists(folder) && !fs::is_empty(folder);
@@ -206,6 +218,7 @@ int runCommand(const RunArguments& args) {
     if (replace) removeContentsExceptLock(folder);
     RunOptions options = sessionRunOptions(args.session, baseline);
     options.source = CaseSource::read(args.casePath);
+    options.source.overrides = args.overrides;
     recordCase(folder, loaded, options.source);
     return execute(plan, folder, options, "running");
   });
@@ -246,11 +259,12 @@ int resumeCommand(const std::string& folderName, const SessionOptions& session) 
       return kOk;
     }
     const LoadedCase loaded = loadCaseText(checkpoint->caseText, checkpoint->casePath,
-                                           checkpoint->caseFormat == "xml" ? CaseFormat::Xml : CaseFormat::Yaml);
+                                           checkpoint->caseFormat == "xml" ? CaseFormat::Xml : CaseFormat::Yaml,
+                                           checkpoint->caseOverrides);
     RunPlan plan = buildRun(loaded, session.limits);
     RunOptions options = sessionRunOptions(session, baseline);
     options.restart = &*checkpoint;
-    options.source = {checkpoint->casePath, checkpoint->caseFormat, checkpoint->caseText};
+    options.source = {checkpoint->casePath, checkpoint->caseFormat, checkpoint->caseText, checkpoint->caseOverrides};
     return execute(plan, folder, options,
                    fmt::format("resuming from t = {:.6g} s (step {}) of", checkpoint->time, checkpoint->step));
   });
@@ -264,7 +278,7 @@ int inspectCommand(const std::string& file) {
     nlohmann::json outputs = nlohmann::json::array();
     for (const auto& o : c.outputs) outputs.push_back(o.type);
     const nlohmann::json j = {{"file", file},           {"writer", c.writer},
-                              {"case", c.casePath},      {"time", c.time},
+                              {"case", c.casePath},      {"case_overrides", c.caseOverrides}, {"time", c.time},
                               {"step", c.step},          {"state_bytes", c.simulation.size()},
                               {"state_digest", fmt::format("{:016x}", digest)},
                               {"outputs", outputs},      {"run_record", nlohmann::json::parse(c.runRecord, nullptr, false)}};

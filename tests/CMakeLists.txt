@@ -96,6 +96,11 @@ add_test(NAME restart_end_to_end
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(restart_end_to_end PROPERTIES LABELS "cli" TIMEOUT 900)
 
+# Command-line overrides (--set KEY=VALUE): free fall with an overridden gravity and end time, kept on resume.
+add_test(NAME case_overrides
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_overrides.py $<TARGET_FILE:dpmapp>)
+set_tests_properties(case_overrides PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # One run per folder (the lock), the cost of a draining run, progress after a restart, batch logs.
 add_test(NAME run_sessions
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sessions.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})

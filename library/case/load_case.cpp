@@ -1,5 +1,6 @@
 #include "case/load_case.hpp"
 
+#include "case/case_overrides.hpp"
 #include "case/case_spec.hpp"
 #include "params/validate.hpp"
 #include "registry/catalog.hpp"
@@ -8,13 +9,16 @@ namespace dpm {
 namespace {
 
 // What both entry points do once the tree is read (or failed to be).
-LoadedCase validateCase(std::optional<Node> tree, const std::string& path, Diagnostics& diagnostics) {
+LoadedCase validateCase(std::optional<Node> tree, const std::string& path, const std::vector<std::string>& overrides,
+                        Diagnostics& diagnostics) {
   if (!tree) throw CaseError(diagnostics);
   if (!tree->isMap()) {
     diagnostics.error(tree->where, "a case file must be a map of sections (simulation, species, ...), got " +
                                        tree->kindName());
     throw CaseError(diagnostics);
   }
+  applyOverrides(*tree, overrides, diagnostics);
+  if (!diagnostics.empty()) throw CaseError(diagnostics);
   Params params = validateTree(*tree, caseSpec(), catalog(), diagnostics);
   if (!diagnostics.empty()) throw CaseError(diagnostics);
   return {path, std::move(*tree), std::move(params)};
@@ -22,16 +26,17 @@ LoadedCase validateCase(std::optional<Node> tree, const std::string& path, Diagn
 
 }  // namespace
 
-LoadedCase loadCase(const std::string& path) {
+LoadedCase loadCase(const std::string& path, const std::vector<std::string>& overrides) {
   Diagnostics diagnostics;
   auto tree = readCaseFile(path, diagnostics);
-  return validateCase(std::move(tree), path, diagnostics);
+  return validateCase(std::move(tree), path, overrides, diagnostics);
 }
 
-LoadedCase loadCaseText(const std::string& text, const std::string& displayName, CaseFormat format) {
+LoadedCase loadCaseText(const std::string& text, const std::string& displayName, CaseFormat format,
+                        const std::vector<std::string>& overrides) {
   Diagnostics diagnostics;
   auto tree = readCaseText(text, displayName, format, diagnostics);
-  return validateCase(std::move(tree), displayName, diagnostics);
+  return validateCase(std::move(tree), displayName, overrides, diagnostics);
 }
 
 }  // namespace dpm

@@ -1,6 +1,7 @@
 #pragma once
 // Reading and validating a case file: the first two steps of every command.
 #include <string>
+#include <vector>
 
 #include "params/node.hpp"
 #include "params/params.hpp"
@@ -14,10 +15,12 @@ struct LoadedCase {
 };
 
 // Throws CaseError with every problem found (syntax, unknown keys, types, ranges, units, references...).
-LoadedCase loadCase(const std::string& path);
+// `overrides` (--set KEY=VALUE, case/case_overrides.hpp) change the tree before it is validated.
+LoadedCase loadCase(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // The same for a case already in memory (the fuzzer's entry point); `displayName` is the file name that
 // messages show and that LoadedCase::path holds. loadCase reads the file and does exactly this.
-LoadedCase loadCaseText(const std::string& text, const std::string& displayName, CaseFormat format);
+LoadedCase loadCaseText(const std::string& text, const std::string& displayName, CaseFormat format,
+                        const std::vector<std::string>& overrides = {});
 
 }  // namespace dpm

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "case/case_overrides.hpp"
 #include "case/load_case.hpp"
 #include "core/diagnostics.hpp"
 #include "engine/build_run.hpp"
@@ -106,6 +107,7 @@ CheckpointContents captureCheckpoint(const RunPlan& plan, const CaseSource& sour
   c.casePath = source.path;
   c.caseFormat = source.format;
   c.caseText = source.text;
+  c.caseOverrides = source.overrides;
   c.time = plan.simulation->time();
   c.step = plan.simulation->steps();
   BinaryWriter simulation;
@@ -147,9 +149,10 @@ fs::path writeCheckpoint(const RunPlan& plan, const CaseSource& source, const st
 
 void checkRestartCompatible(const LoadedCase& now, const CheckpointContents& checkpoint) {
   Diagnostics read;
-  const auto stored = readCaseText(checkpoint.caseText, checkpoint.casePath,
+  auto stored = readCaseText(checkpoint.caseText, checkpoint.casePath,
                                    checkpoint.caseFormat == "xml" ? CaseFormat::Xml : CaseFormat::Yaml, read);
-  if (!stored) throw FormatError("the case stored in the checkpoint cannot be read: " + read.str());
+  if (stored) applyOverrides(*stored, checkpoint.caseOverrides, read);
+  if (!stored || !read.empty()) throw FormatError("the case stored in the checkpoint cannot be read: " + read.str());
   std::vector<std::string> differences;
   collectDifferences(treeToJson(*stored), treeToJson(now.tree), "", differences);
   Diagnostics errors;

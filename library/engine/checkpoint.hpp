@@ -20,6 +20,7 @@ struct CaseSource {
   std::string path;    // absolute
   std::string format;  // "yaml" or "xml"
   std::string text;
+  std::vector<std::string> overrides;  // --set KEY=VALUE, applied to the text's tree in order
   static CaseSource read(const std::string& path);  // throws RunError if the file cannot be read
 };
 

@@ -117,7 +117,16 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   const char* ended = complete ? "end" : report.stoppedAtStepLimit ? "steps" : "signal";
   history.endSegment(sim.time(), sim.steps(), report.wallSeconds, ended, stopCheckpointOffSchedule);
   const char* status = complete ? "complete" : report.stoppedAtStepLimit ? "stopped" : "interrupted";
-  report.files.push_back(writeRunSummary(folder, plan, history, status, options.baselineMemoryBytes));
+  // Relative to the run folder, however it was named: the same list after a run and after a resume.
+  const auto absoluteFolder = std::filesystem::absolute(folder).lexically_normal();
+  std::vector<std::string> files;
+  for (auto& f : report.files) {
+    f = std::filesystem::absolute(f).lexically_normal().lexically_relative(absoluteFolder);
+    files.push_back(f.string());
+  }
+  report.files.push_back(writeRunSummary(folder, plan, history, status, options.baselineMemoryBytes, files,
+                                         options.source.overrides)
+                             .filename());
   return report;
 }
 

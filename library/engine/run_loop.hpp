@@ -19,7 +19,7 @@ struct RunReport {
   int stoppedBySignal = 0;       // the signal that stopped the run early, or 0
   bool stoppedAtStepLimit = false;  // RunOptions::maxSteps reached before end_time
   std::filesystem::path lastCheckpoint;
-  std::vector<std::filesystem::path> files;  // what the user should open
+  std::vector<std::filesystem::path> files;  // what the user should open, relative to the run folder
 };
 
 struct RunOptions {

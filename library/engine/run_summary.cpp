@@ -88,7 +88,8 @@ double RunHistory::totalWallSeconds() const {
 }
 
 std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const RunPlan& plan,
-                                      const RunHistory& history, const std::string& status, double baselineMemoryBytes) {
+                                      const RunHistory& history, const std::string& status, double baselineMemoryBytes,
+                                      const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
   const Simulation& sim = *plan.simulation;
   const EnergyBalance e = sim.energyBalance();
   long steps = 0;
@@ -122,7 +123,10 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
                 {"peak_particles_of_this_process", peakParticles},
                 {"run_memory_bytes_per_particle",
                  peakParticles > 0 ? (peakBytes - baselineMemoryBytes) / static_cast<double>(peakParticles) : 0.0}}},
-      {"segments", json::parse(history.toJson())["segments"]}};
+      {"segments", json::parse(history.toJson())["segments"]},
+      {"case_overrides", overrides}};
+  summary["files"] = files;
+  summary["files"].push_back("summary.json");
   if (sim.settings().energyAudit) {  // asked for by an energy_balance output
     const ContactEnergyLedger& c = sim.contactEnergy();
     summary["energy_J"]["contact_audit"] = {

@@ -51,8 +51,11 @@ class RunHistory {
 
 // Writes <folder>/summary.json (atomically) and returns its path. `status`: "complete", "stopped" (--steps)
 // or "interrupted" (signal).
+// `files`: what the outputs and stages wrote, relative to `folder` (summary.json itself is added to them);
+// `overrides`: the --set KEY=VALUE the case was run with.
 std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const RunPlan& plan,
-                                      const RunHistory& history, const std::string& status, double baselineMemoryBytes);
+                                      const RunHistory& history, const std::string& status, double baselineMemoryBytes,
+                                      const std::vector<std::string>& files, const std::vector<std::string>& overrides);
 
 // The resident memory of this process now, in bytes (Linux /proc/self/statm), or 0 if unknown.
 double residentMemoryBytes();

@@ -36,6 +36,9 @@ std::string encodeCheckpoint(const CheckpointContents& c) {
     source.putString(c.casePath);
     source.putString(c.caseFormat);
     source.putString(c.caseText);
+    // After the text, so that a file written before overrides existed reads as "none".
+    source.put<std::uint64_t>(c.caseOverrides.size());
+    for (const auto& o : c.caseOverrides) source.putString(o);
     payload.putSection("case", source);
   }
   {
@@ -101,6 +104,10 @@ CheckpointContents decodeCheckpoint(std::string_view bytes, const std::string& n
     c.caseFormat = source.getString();
     if (c.caseFormat != "yaml" && c.caseFormat != "xml") source.fail("unknown case format '" + c.caseFormat + "'");
     c.caseText = source.getString();
+    if (source.remaining() > 0) {
+      const auto n = source.getCount(source.remaining() / 8, "case overrides for the data left");
+      for (std::uint64_t k = 0; k < n; ++k) c.caseOverrides.push_back(source.getString());
+    }
     source.expectEnd();
   }
   {

@@ -21,6 +21,7 @@ struct CheckpointContents {
   std::string casePath;    // absolute path of the case file the run started from
   std::string caseFormat;  // "yaml" or "xml"
   std::string caseText;    // its text, as it was when the run started
+  std::vector<std::string> caseOverrides;  // --set KEY=VALUE applied to it, in order (none in older files)
   double time = 0;
   long step = 0;
   std::string simulation;  // Simulation::saveState

@@ -203,6 +203,28 @@ class Sessions(unittest.TestCase):
         self.assertEqual((folder / "summary.json").read_bytes(), summary)
         self.assertEqual(sorted(p.name for p in folder.rglob("*")), before)
 
+    def test_file_lists_agree_after_run_and_resume(self):
+        """The 'outputs in' list and summary.json's files: the same after one run and after a stop and resume
+        (relative to the run folder, however it was named), and every file listed exists."""
+        case = settling(self.tmp, energy=True)
+        straight = dpmapp("run", case, "-o", self.tmp / "straight")
+        self.assertEqual(straight.returncode, 0, straight.stderr)
+        self.assertEqual(dpmapp("run", case, "-o", self.tmp / "stopped", "--steps", 1000).returncode, 0)
+        resumed = dpmapp("resume", (self.tmp / "stopped").resolve())  # an absolute name, unlike the run's
+
+        def listed(output):
+            return output.split("outputs in ", 1)[1].splitlines()[1:]
+
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        self.assertEqual(listed(straight.stdout), listed(resumed.stdout))
+        files = json.loads((self.tmp / "straight/summary.json").read_text())["files"]
+        self.assertEqual(files, json.loads((self.tmp / "stopped/summary.json").read_text())["files"])
+        self.assertEqual([f"  {f}" for f in files], listed(straight.stdout))
+        self.assertIn("energy.csv", files)
+        self.assertIn("summary.json", files)
+        for f in files:
+            self.assertTrue((self.tmp / "stopped" / f).is_file(), f)
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)
