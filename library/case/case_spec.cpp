@@ -100,6 +100,9 @@ Spec buildCaseSpec() {
                 "contact laws per species pair; unlisted pairs use the law without 'species', or else the "
                 "harmonic mean of the two species' own laws");
   s.componentList("particles", "insertion", "how particles are created before the first step");
+  s.componentList("motions", "motion",
+                  "held particles: the species whose particles are fixed or moved by a prescribed motion instead of "
+                  "being integrated (rough bases, belts, rough rotating walls)");
   s.componentList("walls", "wall", "walls");
   s.componentList("boundaries", "boundary", "boundary conditions");
   s.componentList("outputs", "output", "results written during the run");

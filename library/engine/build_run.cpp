@@ -16,6 +16,7 @@
 #include "engine/scene_rules.hpp"
 #include "engine/time_step.hpp"
 #include "insertion/inserter.hpp"
+#include "motion/held_motion.hpp"
 #include "io/run_paths.hpp"
 #include "registry/factory.hpp"
 
@@ -41,6 +42,28 @@ constexpr double kFreeFlightSteps = 1000;
 
 void throwIfAny(const Diagnostics& errors) {
   if (!errors.empty()) throw CaseError(errors);
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// The motion that holds each species (its index in `motions`), or ParticleStore::kFree.
+std::vector<std::int16_t> heldSpecies(const ParamsList& motions, const SpeciesTable& species, Diagnostics& errors) {
+  std::vector<std::int16_t> of(static_cast<std::size_t>(species.size()), ParticleStore::kFree);
+  if (motions.size() > 32767) errors.error(motions.front().where, "more than 32767 motions");
+  for (std::size_t k = 0; k < motions.size() && k < 32767; ++k)
+    for (const auto& name : motions[k].strings("species")) {
+      auto& m = of.at(static_cast<std::size_t>(species.index(name)));
+      if (m != ParticleStore::kFree)
+        errors.error(motions[k].whereOf("species"), "species '" + name + "' is already held by motions[" +
+                                                        std::to_string(m) + "]: a species has one motion");
+      else
+        m = static_cast<std::int16_t>(k);
+    }
+  return of;
 }
 
 }  // namespace
@@ -88,6 +111,14 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   settings.topology = context.topology;
   auto walls = buildAll<Wall>(root.list("walls"), context, errors);
   auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
+  auto motions = buildAll<HeldMotion>(root.list("motions"), context, errors);
+  const std::vector<std::int16_t> motionOfSpecies = heldSpecies(root.list("motions"), species, errors);
+  for (const auto& item : root.list("particles"))  // a bed is generated, not settled: it must not move under a flow
+    if (item.type == "rough_base" &&
+        motionOfSpecies[static_cast<std::size_t>(species.index(item.string("species")))] == ParticleStore::kFree)
+      errors.error(item.whereOf("species"), "the rough_base's species '" + item.string("species") +
+                                                "' is not held: add it to 'motions', e.g. motions: [{type: fixed, "
+                                                "species: " + item.string("species") + "}]");
   plan.outputs = buildAll<Output>(root.list("outputs"), context, errors);
   for (const auto& o : root.list("outputs")) plan.outputTypes.push_back(o.type);
   // The energy balance needs the contacts' own account of what they store and dissipate.
@@ -234,8 +265,17 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
                        (search == "auto" ? " (auto, size ratio " + formatNumber(largest / smallestRadius) + ")" : ""));
 
   const std::size_t count = particles.owned();
+  std::vector<std::string> heldNames;
+  for (std::size_t k = 0; k < motions.size(); ++k)
+    heldNames.push_back(joinNames(root.list("motions")[k].strings("species")) + " " + motions[k]->describe());
   plan.simulation = std::make_unique<Simulation>(settings, std::move(species), std::move(laws), std::move(walls),
                                                  std::move(particles));
+  if (!motions.empty()) {
+    plan.simulation->holdParticles(std::move(motions), motionOfSpecies);
+    const auto& p = plan.simulation->particles();
+    plan.notes.push_back("held particles: " + std::to_string(p.owned() - p.mobile()) + " (" + joinNames(heldNames) +
+                         "), not integrated");
+  }
   plan.notes.push_back("contact kernel: " + plan.simulation->contactKernelName());
   // Its own random stream, so that adding a run-time inserter does not change the initial scene.
   plan.simulation->seedRunRandom(static_cast<std::uint64_t>(sim.integer("seed")) ^ 0x9E3779B97F4A7C15ULL);

@@ -13,7 +13,7 @@ namespace {
 // for absent reference positions, which would break the promise restrict makes).
 template <bool kDrift, bool kWatchMoves>
 DriftResult integrate(ParticleStore& p, double h, double dt, const double* __restrict x0) {
-  const std::size_t n = p.owned();
+  const std::size_t n = p.mobile();  // the held particles are moved by their motion, if at all
   double* __restrict x = flatData(p.position);
   double* __restrict v = flatData(p.velocity);
   double* __restrict w = flatData(p.angularVelocity);
@@ -50,15 +50,16 @@ DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference)
 void kick(ParticleStore& p, double h) { integrate<false, false>(p, h, 0, nullptr); }
 
 void resetForces(ParticleStore& p, const Vec3& gravity) {
-  const std::size_t n = p.owned();
+  const std::size_t n = p.mobile(), owned = p.owned();
   double* __restrict f = flatData(p.force);
   double* __restrict t = flatData(p.torque);
   const double* __restrict invMass = p.invMass.data();
-  std::fill(t, t + 3 * n, 0.0);
+  std::fill(t, t + 3 * owned, 0.0);
   if (gravity.isZero(0)) {
-    std::fill(f, f + 3 * n, 0.0);
+    std::fill(f, f + 3 * owned, 0.0);
     return;
   }
+  std::fill(f + 3 * n, f + 3 * owned, 0.0);  // held particles: what their contacts take, no weight
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) f[3 * i + c] = gravity[c] / invMass[i];
 }

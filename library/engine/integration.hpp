@@ -16,14 +16,14 @@ struct DriftResult {
   double largestMoveSq = 0;   // largest squared displacement from the reference positions (0 without them)
 };
 
-// v += (dt/2) F/m, w += (dt/2) T/I, x += dt v; with `reference` (the positions the pair list was built
+// Over the free owned particles [0, mobile()): v += (dt/2) F/m, w += (dt/2) T/I, x += dt v; with `reference` (the positions the pair list was built
 // from, or nullptr) also the largest displacement since then.
 DriftResult halfKickAndDrift(ParticleStore& p, double dt, const Vec3* reference);
 
 // v += h F/m, w += h T/I.
 void kick(ParticleStore& p, double h);
 
-// F = m g, T = 0 for the owned particles (ghosts never receive forces: every pair acts on an owned
+// F = m g, T = 0 for the free owned particles, F = T = 0 for the held ones (ghosts never receive forces: every pair acts on an owned
 // particle and its reaction goes to an owned one, or to none when the partner is owned by another rank).
 void resetForces(ParticleStore& p, const Vec3& gravity);
 

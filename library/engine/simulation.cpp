@@ -1,5 +1,6 @@
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -52,6 +53,20 @@ void Simulation::addDuringRun(std::unique_ptr<Inserter> inserter) {
 
 void Simulation::addDuringRun(std::unique_ptr<Boundary> boundary) { runBoundaries_.push_back(std::move(boundary)); }
 
+void Simulation::holdParticles(std::vector<std::unique_ptr<HeldMotion>> motions,
+                               std::vector<std::int16_t> motionOfSpecies) {
+  motions_ = std::move(motions);
+  motionOfSpecies_ = std::move(motionOfSpecies);
+  heldMove_ = std::any_of(motions_.begin(), motions_.end(), [](const auto& m) { return m->moves(); });
+  particles_.holdBySpecies(motionOfSpecies_);
+  for (std::size_t i = particles_.mobile(); i < particles_.owned(); ++i)
+    motions_[static_cast<std::size_t>(particles_.motion[i])]->setVelocity(particles_, i, time_);
+  makeGhosts();
+  buildNeighbourSearch();
+  listValid_ = false;
+  energy_.start = kineticEnergy() + potentialEnergy();
+}
+
 void Simulation::ensureForces() {
   if (forcesReady_) return;
   computeForces();  // forces at t = 0, needed by the first half kick
@@ -88,7 +103,8 @@ void Simulation::step() {
 // also watches for a non-finite state and for a particle that has moved half the skin since the list was built.
 bool Simulation::kickAndDrift(double dt) {
   const bool haveReference = referencePosition_.size() == particles_.owned();
-  const DriftResult r = halfKickAndDrift(particles_, dt, haveReference ? referencePosition_.data() : nullptr);
+  DriftResult r = halfKickAndDrift(particles_, dt, haveReference ? referencePosition_.data() : nullptr);
+  if (heldMove_) r.largestMoveSq = std::max(r.largestMoveSq, moveHeldParticles(dt));
   if (!std::isfinite(r.finiteSum)) {  // NaN or infinity anywhere makes the sum non-finite
     const double time = time_;
     const long step = step_;
@@ -98,6 +114,28 @@ bool Simulation::kickAndDrift(double dt) {
   }
   // (skin/2)^2: until a particle has moved half the skin, no pair can have closed the skin
   return !haveReference || r.largestMoveSq > 0.25 * settings_.skin * settings_.skin;
+}
+
+double Simulation::moveHeldParticles(double dt) {
+  auto& p = particles_;
+  for (auto& m : motions_) m->begin(time_, dt);
+  const bool haveReference = referencePosition_.size() == p.owned();
+  double largest = 0;
+  for (std::size_t i = p.mobile(); i < p.owned(); ++i) {
+    motions_[static_cast<std::size_t>(p.motion[i])]->move(p, i);
+    if (haveReference) largest = std::max(largest, (p.position[i] - referencePosition_[i]).squaredNorm());
+  }
+  for (auto& m : motions_) m->end();
+  return largest;
+}
+
+// The power a held particle takes from its contacts is F.v + T.w; its motion supplies the opposite.
+void Simulation::bookHeldWork() {
+  const auto& p = particles_;
+  double power = 0;
+  for (std::size_t i = p.mobile(); i < p.owned(); ++i)
+    power -= p.force[i].dot(p.velocity[i]) + p.torque[i].dot(p.angularVelocity[i]);
+  energy_.heldWork += settings_.timeStep * power;
 }
 
 void Simulation::updateGhosts() {
@@ -127,9 +165,23 @@ bool Simulation::applyRunTimeChanges(double dt, bool checkDomain) {
     if (byBoundaries > 0) energy_.removed += before - (kineticEnergy() + potentialEnergy());
     removedNow += byBoundaries;
   }
-  const std::size_t first = particles_.owned();
+  // New particles are free at first, placed after the free ones (ParticleStore::addOwned); those of a held
+  // species are then held, and bring no energy.
+  const std::size_t first = particles_.mobile();
   for (auto& in : runInserters_) insertedNow += in->duringRun(particles_, time_ - dt, dt, rng_);
-  for (std::size_t i = first; i < particles_.owned(); ++i) energy_.inserted += mechanicalEnergy(i);
+  bool holdSome = false;
+  for (std::size_t i = first; i < particles_.mobile(); ++i) {
+    if (!motionOfSpecies_.empty() && motionOfSpecies_[static_cast<std::size_t>(particles_.species[i])] != ParticleStore::kFree)
+      holdSome = true;
+    else
+      energy_.inserted += mechanicalEnergy(i);
+  }
+  if (holdSome) {
+    particles_.holdBySpecies(motionOfSpecies_);
+    for (std::size_t i = particles_.mobile(); i < particles_.owned(); ++i)
+      if (particles_.id[i] >= particles_.nextId() - insertedNow)  // the ones just made
+        motions_[static_cast<std::size_t>(particles_.motion[i])]->setVelocity(particles_, i, time_);
+  }
   removed_ += removedNow;
   inserted_ += insertedNow;
   return removedNow + insertedNow > 0;
@@ -192,6 +244,7 @@ void Simulation::listPairs(const std::unordered_map<std::uint64_t, ContactState>
     const double cutoff = p.radius[i] + p.radius[j] + reach_ + skin;
     if ((p.position[j] - p.position[i]).squaredNorm() >= cutoff * cutoff) return;
     if (p.isGhost(i) && p.isGhost(j)) return;
+    if (p.isHeld(i) && p.isHeld(j)) return;  // neither is pushed: no force to compute
     if (p.isGhost(i)) std::swap(i, j);  // i is owned from here on
     std::uint32_t reaction = static_cast<std::uint32_t>(j);
     if (p.isGhost(j)) {
@@ -237,7 +290,7 @@ void Simulation::wrapPeriodic() {
       if (x < lo[a] || x >= lo[a] + size[a]) {
         const double shift = -size[a] * std::floor((x - lo[a]) / size[a]);
         x += shift;
-        energy_.wrapped -= particles_.mass(i) * settings_.gravity[a] * shift;
+        if (!particles_.isHeld(i)) energy_.wrapped -= particles_.mass(i) * settings_.gravity[a] * shift;
       }
     }
   }
@@ -252,7 +305,10 @@ void Simulation::sortByCell() {
   auto& p = particles_;
   double smallest = p.radius[0];
   for (std::size_t i = 1; i < p.owned(); ++i) smallest = std::min(smallest, p.radius[i]);
-  p.permuteOwned(cellOrder(p.position.data(), p.owned(), settings_.domain, 2 * smallest + reach_ + settings_.skin));
+  auto order = cellOrder(p.position.data(), p.owned(), settings_.domain, 2 * smallest + reach_ + settings_.skin);
+  if (p.mobile() < p.owned())  // the free particles first, each part in cell order
+    std::stable_partition(order.begin(), order.end(), [&](std::uint32_t k) { return !p.isHeld(k); });
+  p.permuteOwned(order);
 }
 
 void Simulation::makeGhosts() {
@@ -311,6 +367,7 @@ void Simulation::computeForces() {
   if (settings_.energyAudit) tally_ = {};
   computePairForces();
   wallForces();
+  if (heldMove_) bookHeldWork();
   if (settings_.energyAudit) ledger_.book(tally_);
   history_.dropEnded(step_);
 }
@@ -320,7 +377,7 @@ void Simulation::wallForces() {
   std::vector<WallContact> found;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Wall& wall = *walls_[w];
-    for (std::size_t i = 0; i < p.owned(); ++i) {
+    for (std::size_t i = 0; i < p.mobile(); ++i) {  // held particles are not pushed by walls
       const PairLaw& law = laws_(p.species[i], wall.species());
       found.clear();
       wall.contacts(p.position[i], p.radius[i] + law.interactionDistance(), found);
@@ -377,25 +434,27 @@ void Simulation::tooDeep(std::uint64_t a, const std::string& other, double overl
 double Simulation::translationalEnergy() const {
   const auto& p = particles_;
   double e = 0;
-  for (std::size_t i = 0; i < p.owned(); ++i) e += 0.5 * p.velocity[i].squaredNorm() / p.invMass[i];
+  for (std::size_t i = 0; i < p.mobile(); ++i) e += 0.5 * p.velocity[i].squaredNorm() / p.invMass[i];
   return e;
 }
 
 double Simulation::potentialEnergy() const {
   double e = 0;
-  for (std::size_t i = 0; i < particles_.owned(); ++i)
+  for (std::size_t i = 0; i < particles_.mobile(); ++i)
     e -= particles_.mass(i) * settings_.gravity.dot(particles_.position[i]);
   return e;
 }
 
 double Simulation::mechanicalEnergy(std::size_t i) const {
   const auto& p = particles_;
+  if (p.isHeld(i)) return 0;  // not part of the granular system's energy
   return 0.5 * p.mass(i) * p.velocity[i].squaredNorm() + 0.5 * p.angularVelocity[i].squaredNorm() / p.invInertia[i] -
          p.mass(i) * settings_.gravity.dot(p.position[i]);
 }
 
 double auditedBalanceError(const EnergyBalance& e, const ContactEnergyLedger& c) {
-  return (e.now + c.stored() + c.dissipated()) - (e.start + c.storedAtStart + e.wallWork + e.inserted - e.removed + e.wrapped);
+  return (e.now + c.stored() + c.dissipated()) -
+         (e.start + c.storedAtStart + e.wallWork + e.heldWork + e.inserted - e.removed + e.wrapped);
 }
 
 EnergyBalance Simulation::energyBalance() const {
@@ -407,7 +466,7 @@ EnergyBalance Simulation::energyBalance() const {
 double Simulation::rotationalEnergy() const {
   const auto& p = particles_;
   double e = 0;
-  for (std::size_t i = 0; i < p.owned(); ++i) e += 0.5 * p.angularVelocity[i].squaredNorm() / p.invInertia[i];
+  for (std::size_t i = 0; i < p.mobile(); ++i) e += 0.5 * p.angularVelocity[i].squaredNorm() / p.invInertia[i];
   return e;
 }
 
@@ -435,13 +494,13 @@ Simulation::Overlap Simulation::largestOverlap() const {
   };
   forEachCandidatePair([&](int a, int b) {
     const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
-    if (p.isGhost(i) && p.isGhost(j)) return;
+    if ((p.isGhost(i) && p.isGhost(j)) || (p.isHeld(i) && p.isHeld(j))) return;  // held ones may overlap
     const double depth = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
     if (depth > 0) consider(depth, std::min(p.radius[i], p.radius[j]), std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]), -1);
   });
   std::vector<WallContact> found;
   for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (std::size_t i = 0; i < p.owned(); ++i) {
+    for (std::size_t i = 0; i < p.mobile(); ++i) {
       found.clear();
       walls_[w]->contacts(p.position[i], p.radius[i], found);
       for (const auto& contact : found)

@@ -11,6 +11,7 @@
 
 #include "boundaries/boundary.hpp"
 #include "insertion/inserter.hpp"
+#include "motion/held_motion.hpp"
 #include "contact/contact_energy.hpp"
 #include "contact/contact_history.hpp"
 #include "contact/contact_table.hpp"
@@ -57,17 +58,18 @@ struct SimulationSettings {
 class BinaryReader;
 class BinaryWriter;
 
-// Where the mechanical energy (kinetic + gravitational potential) of the owned particles went, J.
-// dissipated = start + wallWork + inserted - removed + wrapped - now: the energy lost in contacts
+// Where the mechanical energy (kinetic + gravitational potential) of the free owned particles went, J.
+// dissipated = start + wallWork + heldWork + inserted - removed + wrapped - now: the energy lost in contacts
 // (damping, friction, plastic laws) plus the elastic energy stored in the contacts at this moment.
 struct EnergyBalance {
   double start = 0;     // at t = 0
   double now = 0;
   double wallWork = 0;  // done by moving walls on the particles
+  double heldWork = 0;  // done by held particles moved by a prescribed motion (belts, rotating rough walls)
   double inserted = 0;  // brought in by particles inserted during the run
   double removed = 0;   // carried out by particles removed during the run
   double wrapped = 0;   // potential energy jumps of particles wrapped across a periodic face along gravity
-  double dissipated() const { return start + wallWork + inserted - removed + wrapped - now; }
+  double dissipated() const { return start + wallWork + heldWork + inserted - removed + wrapped - now; }
 };
 
 struct ContactEnergyLedger;
@@ -86,6 +88,10 @@ class Simulation {
   void addDuringRun(std::unique_ptr<Inserter> inserter);
   void addDuringRun(std::unique_ptr<Boundary> boundary);
   void seedRunRandom(std::uint64_t seed) { rng_.seed(seed); }
+  // Holds the particles of the species that have a motion (motionOfSpecies[species], or ParticleStore::kFree),
+  // now and whenever a particle of such a species is created. Called once, before the first step.
+  void holdParticles(std::vector<std::unique_ptr<HeldMotion>> motions, std::vector<std::int16_t> motionOfSpecies);
+  const std::vector<std::unique_ptr<HeldMotion>>& heldMotions() const { return motions_; }
   std::size_t inserted() const { return inserted_; }
   std::size_t removed() const { return removed_; }
   std::size_t leftDomain() const { return leftDomain_; }  // deleted for leaving the domain (part of removed())
@@ -163,6 +169,8 @@ class Simulation {
   std::unordered_map<std::uint64_t, ContactState> touchingPairs(const std::vector<std::uint64_t>& ids) const;
   void listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept);
   bool kickAndDrift(double dt);  // returns whether the pair list must be rebuilt
+  double moveHeldParticles(double dt);  // their prescribed motion; returns the largest squared move since the list
+  void bookHeldWork();  // the work the moving held particles did in this force computation
   void updateGhosts();
   void buildNeighbourSearch();
   template <class Visit>
@@ -203,6 +211,9 @@ class Simulation {
   bool forcesReady_ = false;
   std::vector<std::unique_ptr<Inserter>> runInserters_;
   std::vector<std::unique_ptr<Boundary>> runBoundaries_;
+  std::vector<std::unique_ptr<HeldMotion>> motions_;
+  std::vector<std::int16_t> motionOfSpecies_;  // empty when nothing is held
+  bool heldMove_ = false;  // some held particles move (not all fixed)
   std::mt19937_64 rng_;
   std::size_t inserted_ = 0, removed_ = 0, leftDomain_ = 0;
   std::uint64_t candidatePairs_ = 0;

@@ -80,6 +80,12 @@ void Simulation::saveState(BinaryWriter& out) const {
   saveParts(out, "walls", walls_);
   saveParts(out, "inserters", runInserters_);
   saveParts(out, "boundaries", runBoundaries_);
+  if (!motions_.empty()) {  // a case with held particles writes and reads it
+    BinaryWriter held;
+    held.put(energy_.heldWork);
+    saveParts(held, "motions", motions_);
+    out.putSection("held_motions", held);
+  }
   if (settings_.energyAudit) {  // the same case writes and reads it
     BinaryWriter audit;
     for (const double* e : auditedEnergies(ledger_)) audit.put(*e);
@@ -121,7 +127,7 @@ void Simulation::restoreState(BinaryReader& in) {
 
   ParticleStore particles;
   BinaryReader particleData = in.section("particles");
-  particles.restoreState(particleData, laws_.speciesCount());
+  particles.restoreState(particleData, laws_.speciesCount(), static_cast<int>(motions_.size()));
   particleData.expectEnd();
   // The neighbour search is sized for the largest particle the case can make; a larger one would miss contacts.
   for (std::size_t i = 0; i < particles.owned(); ++i)
@@ -143,6 +149,14 @@ void Simulation::restoreState(BinaryReader& in) {
   restoreParts(in, "walls", walls_);
   restoreParts(in, "inserters", runInserters_);
   restoreParts(in, "boundaries", runBoundaries_);
+  double heldWork = 0;
+  if (!motions_.empty()) {
+    BinaryReader held = in.section("held_motions");
+    heldWork = held.get<double>();
+    if (!std::isfinite(heldWork)) held.fail("the work of the held particles is not finite");
+    restoreParts(held, "motions", motions_);
+    held.expectEnd();
+  }
   ContactEnergyLedger ledger;
   if (settings_.energyAudit) {
     BinaryReader audit = in.section("energy_audit");
@@ -171,6 +185,7 @@ void Simulation::restoreState(BinaryReader& in) {
   leftDomain_ = leftDomain;
   candidatePairs_ = candidates;
   energy_ = energy;
+  energy_.heldWork = heldWork;
   ledger_ = ledger;
   rng_ = rng;
   particles_ = std::move(particles);

@@ -3,6 +3,7 @@
 // kLayoutVersion. The file is opened, appended to, flushed and closed around each snapshot, so a run
 // that is killed between snapshots leaves a readable file with every finished snapshot; /time and /step
 // are extended last, so their length is the number of complete snapshots.
+#include <numbers>
 #include <cstdio>
 
 #include "core/diagnostics.hpp"
@@ -34,19 +35,27 @@ long long snapshotNumber(const std::string& name) {
   return std::stoll(name);
 }
 
-void writeParticles(const Hdf5File& f, hid_t group, const ParticleStore& p) {
+void writeParticles(const Hdf5File& f, hid_t group, const ParticleStore& p, const SpeciesTable& table) {
   const std::size_t n = p.owned();
   std::vector<std::uint64_t> id(p.id.begin(), p.id.begin() + static_cast<long>(n));
   std::vector<std::int32_t> species(p.species.begin(), p.species.begin() + static_cast<long>(n));
-  std::vector<double> radius(p.radius.begin(), p.radius.begin() + static_cast<long>(n)), mass(n);
-  for (std::size_t i = 0; i < n; ++i) mass[i] = p.mass(i);
+  std::vector<double> radius(p.radius.begin(), p.radius.begin() + static_cast<long>(n)), mass(n), inertia(n);
+  // A held particle is not pushed (zero inverse mass): its mass is that of its size and species density.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = p.radius[i];
+    mass[i] = p.isHeld(i) ? table[p.species[i]].density * 4.0 / 3.0 * std::numbers::pi * r * r * r : p.mass(i);
+    inertia[i] = p.isHeld(i) ? 0.4 * mass[i] * r * r : 1.0 / p.invInertia[i];
+  }
   auto owned = [n](const std::vector<Vec3>& v) { return std::vector<Vec3>(v.begin(), v.begin() + static_cast<long>(n)); };
   f.writeColumn(group, "id", id, "1", "stable particle id (unique, never reused)");
   f.writeColumn(group, "species", species, "1", "index of the particle's species in the case's species list (0-based)");
   f.writeColumn(group, "radius", radius, "m", "particle radius");
   f.writeColumn(group, "mass", mass, "kg", "particle mass");
-  std::vector<double> inertia(n);
-  for (std::size_t i = 0; i < n; ++i) inertia[i] = 1.0 / p.invInertia[i];
+  if (p.mobile() < n) {  // only in scenes with held particles
+    std::vector<std::int32_t> motion(p.motion.begin(), p.motion.begin() + static_cast<long>(n));
+    f.writeColumn(group, "motion", motion, "1",
+                  "index of the motion in the case's motions list that holds the particle (0-based), -1 for a free one");
+  }
   f.writeColumn(group, "moment_of_inertia", inertia, "kg m^2", "moment of inertia about any axis through the centre (a sphere)");
   f.writeVectors(group, "position", owned(p.position), "m", "centre of the particle");
   f.writeVectors(group, "velocity", owned(p.velocity), "m/s", "velocity of the centre");
@@ -155,7 +164,7 @@ class Hdf5Output final : public Output {
       const H5Handle group = f.createGroup(snapshots.get(), groupName(count_));
       f.setAttribute(group.get(), "time", s.time());
       f.setAttribute(group.get(), "step", std::int64_t{s.steps()});
-      writeParticles(f, group.get(), s.particles());
+      writeParticles(f, group.get(), s.particles(), s.species());
       writeWalls(f, group.get(), s.walls());
       if (contacts_) writeContacts(f, group.get(), s.contactRecords());
     }

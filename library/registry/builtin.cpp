@@ -3,8 +3,10 @@
 #include "boundaries/boundary.hpp"
 #include "contact/slots.hpp"
 #include "insertion/inserter.hpp"
+#include "insertion/rough_base.hpp"
 #include "insertion/size_distribution.hpp"
 #include "io/output.hpp"
+#include "motion/held_motion.hpp"
 #include "registry/catalog.hpp"
 #include "stages/stage.hpp"
 #include "walls/wall.hpp"
@@ -19,6 +21,8 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerBoundaries(catalog);
   registerSizeDistributions(catalog);
   registerInserters(catalog);
+  registerRoughBase(catalog);
+  registerHeldMotions(catalog);
   registerOutputs(catalog);
   registerCsvOutputs(catalog);
   registerHdf5Output(catalog);

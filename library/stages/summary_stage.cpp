@@ -20,7 +20,7 @@ class FinalStateStage final : public Stage {
     const auto& p = s.particles();
     Vec3 lo = Vec3::Constant(0), hi = Vec3::Constant(0), centre = Vec3::Zero();
     double mass = 0;
-    for (std::size_t i = 0; i < p.owned(); ++i) {
+    for (std::size_t i = 0; i < p.mobile(); ++i) {  // the free particles (held ones have no finite mass)
       lo = i ? lo.cwiseMin(p.position[i]) : p.position[i];
       hi = i ? hi.cwiseMax(p.position[i]) : p.position[i];
       centre += p.mass(i) * p.position[i];
@@ -31,6 +31,7 @@ class FinalStateStage final : public Stage {
     const nlohmann::json j = {{"time", s.time()},
                               {"steps", s.steps()},
                               {"particles", p.owned()},
+                              {"held_particles", p.owned() - p.mobile()},
                               {"contacts", s.contactCount()},
                               {"inserted_during_run", s.inserted()},
                               {"removed_during_run", s.removed()},
