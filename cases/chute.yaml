@@ -1,31 +1,28 @@
 # Chute flow: a layer of about 1,400 glass beads (2 mm, ~10 d deep) flowing down a rough incline at 30 degrees,
 # periodic in x (downhill) and y (across): a piece of an endless chute. The slope is in gravity, tilted by 30
 # degrees: g = 9.81 (sin 30, 0, -cos 30) m/s^2; the base is the plane z = 0, x runs downhill.
-# The base is rough: a corrugated mesh of grooves one bead wide across the flow (cases/chute_base.stl, written by
-# cases/make_chute_base_stl.py; why grooves: there). The usual rough base of glued beads needs fixed particles,
-# which dpmapp does not have yet (issue 13). A flat base (a plane at z = 0) would let the layer slide on it
-# rather than shear (not run here).
+# The base is rough: a random monolayer of fixed glass beads of the same size glued to the floor (a rough_base
+# of held particles, docs/held-particles.md; random sequential placement at a coverage of 0.5, on a plane wall
+# at z = 0 that catches what sinks into its holes). A flat base alone would let the layer slide on it rather
+# than shear.
 #
 # Physics: between the angle at which such a layer stops and the one at which it accelerates without bound,
 # a layer on a rough base reaches a steady flow with Bagnold's velocity profile u(z) ~ H^(3/2) - (H - z)^(3/2)
-# (Silbert et al. 2001, Phys. Rev. E 64, 051302; Pouliquen 1999). On this grooved base, at 24 degrees the
-# layer came to rest within 0.3 s; at 30 it keeps flowing, slowly and speeding up (translational energy
-# 2.5e-6 J at 0.1 s, 3.4e-6 J at 0.3 s: a mean speed of ~2 cm/s). Hertz + Mindlin, friction 0.5, restitution
+# (Silbert et al. 2001, Phys. Rev. E 64, 051302; Pouliquen 1999). Hertz + Mindlin, friction 0.5, restitution
 # 0.6. E is softened to 1 MPa, ten times softer than the other examples: the pressure at the base, 270 Pa,
 # gives overlaps (rho g H / E)^(2/3) ~ 0.4% of d, and the angle of repose and the hopper's rate are the same
 # at 1 MPa as at 10 MPa (docs/stiffness-guide.md): 2.5 times fewer steps buy a longer flow.
 #
-# Size and cost: 1,400 beads, 0.3 s, ~30,000 steps: 72 s on one core here (0.6 million particle-steps per
-# second, against the drum's 2.7 million: the mesh base's cost, or a busier machine; not measured apart).
-# 0.3 s is the start of the flow: the layer settles and starts to move (energy.csv: translational_energy);
-# whether 30 degrees gives a steady or an accelerating flow on this base is for a longer run to tell. A steady
-# state needs several seconds and, for a clean Bagnold profile, a wider and longer cell (e.g. 40 d x 20 d x
-# 20 d, ~14,000 beads, 10 s): 10 times the beads and 33 times the steps, ~6 hours here. To carry this run on:
-# a copy with a later end_time, run with `dpmapp run longer.yaml --restart <run>/checkpoints/<checkpoint>`.
+# Size and cost: 1,400 beads on 81 base beads, 0.3 s, ~30,000 steps: COST on one core here. 0.3 s is the start
+# of the flow: the layer settles and starts to move (energy.csv: translational_energy). A steady state needs
+# several seconds and, for a clean Bagnold profile, a wider and longer cell (e.g. 40 d x 20 d x 20 d, ~14,000
+# beads, 10 s): 10 times the beads and 33 times the steps, ~FULL here. To carry this run on: a copy with a later
+# end_time, run with `dpmapp run longer.yaml --restart <run>/checkpoints/<checkpoint>`, or
+# `dpmapp run cases/chute.yaml --set simulation.end_time=3s`.
 simulation:
   name: chute
   end_time: 0.3 s
-  domain: {min: [0, 0, -0.0015], max: [0.032, 0.016, 0.08]}
+  domain: {min: [0, 0, 0], max: [0.032, 0.016, 0.08]}
   gravity: [4.905, 0, -8.496]
   seed: 11
 
@@ -34,20 +31,25 @@ species:
     density: 2500 kg/m^3
     youngs_modulus: 1e6 Pa        # softened (glass: 63 GPa); see the comment block
     poisson_ratio: 0.25
+  - name: base                    # the glued beads: glass, held fixed (motions)
+    density: 2500 kg/m^3
+    youngs_modulus: 1e6 Pa
+    poisson_ratio: 0.25
   - name: steel
     density: 7800 kg/m^3
     youngs_modulus: 1e6 Pa
     poisson_ratio: 0.3
 
-contact_laws:
-  - species: [glass, glass]
-    normal: {type: hertz, restitution: 0.6}
-    tangential: {type: mindlin, friction: 0.5}
-  - species: [glass, steel]
-    normal: {type: hertz, restitution: 0.6}
+contact_laws:                     # one law for every pair (glass, base and steel)
+  - normal: {type: hertz, restitution: 0.6}
     tangential: {type: mindlin, friction: 0.5}
 
 particles:
+  - type: rough_base
+    species: base
+    radius: 1 mm
+    surface: {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
+    coverage: 0.5
   # An FCC lattice of whole cells of side 3.2 mm (spacing 3.2 mm / sqrt 2 = 1.13 d) filling the period, 10 x 5
   # cells in x and y, so it continues across the periodic faces; 7 cells high. It settles on the base in
   # ~0.05 s while it starts to flow.
@@ -56,11 +58,14 @@ particles:
     arrangement: fcc
     spacing: 2.2627 mm
     radius: {type: uniform, min: 0.95 mm, max: 1.05 mm}
-    region: {min: [0, 0, 0.0003], max: [0.032, 0.016, 0.0227]}
+    region: {min: [0, 0, 0.0023], max: [0.032, 0.016, 0.0247]}
     random_velocity: 0.05 m/s
 
+motions:
+  - {type: fixed, species: base}
+
 walls:
-  - {type: mesh, species: steel, file: chute_base.stl, scale: 0.001}
+  - {type: plane, species: steel, point: [0, 0, 0], normal: [0, 0, 1]}
 
 boundaries:
   - {type: periodic, axis: x}

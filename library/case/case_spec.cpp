@@ -1,5 +1,7 @@
 #include "case/case_spec.hpp"
 
+#include "protocol/build_protocol.hpp"
+
 #include "params/common_specs.hpp"
 
 namespace dpm {
@@ -104,6 +106,9 @@ Spec buildCaseSpec() {
                   "held particles: the species whose particles are fixed or moved by a prescribed motion instead of "
                   "being integrated (rough bases, belts, rough rotating walls)");
   s.componentList("walls", "wall", "walls");
+  s.componentList("measurements", "measurement",
+                  "named quantities of the run, for event conditions and the measurement_series output");
+  s.sectionList("events", eventSpec(), "what happens to the run at a time or when a condition becomes true");
   s.componentList("boundaries", "boundary", "boundary conditions");
   s.componentList("outputs", "output", "results written during the run");
   s.componentList("stages", "stage", "analysis stages run after the simulation, in order");

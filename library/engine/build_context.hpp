@@ -24,6 +24,7 @@ class BuildContext {
   std::mt19937_64& rng;
   const std::filesystem::path caseFolder;  // files named in the case (meshes) are relative to it
   Topology topology;  // set by the boundaries before anything is inserted
+  std::size_t wallCount = 0;  // set once the walls are built (for components that name a wall by index)
 };
 
 }  // namespace dpm

@@ -17,6 +17,7 @@
 #include "engine/time_step.hpp"
 #include "insertion/inserter.hpp"
 #include "motion/held_motion.hpp"
+#include "protocol/build_protocol.hpp"
 #include "io/run_paths.hpp"
 #include "registry/factory.hpp"
 
@@ -110,6 +111,8 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   }
   settings.topology = context.topology;
   auto walls = buildAll<Wall>(root.list("walls"), context, errors);
+  context.wallCount = walls.size();
+  auto protocol = buildProtocol(root, context, errors);
   auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
   auto motions = buildAll<HeldMotion>(root.list("motions"), context, errors);
   const std::vector<std::int16_t> motionOfSpecies = heldSpecies(root.list("motions"), species, errors);
@@ -280,6 +283,11 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   // Its own random stream, so that adding a run-time inserter does not change the initial scene.
   plan.simulation->seedRunRandom(static_cast<std::uint64_t>(sim.integer("seed")) ^ 0x9E3779B97F4A7C15ULL);
   for (auto& b : runBoundaries) plan.simulation->addDuringRun(std::move(b));
+  if (protocol) {
+    plan.notes.push_back("protocol: " + std::to_string(protocol->measurements().size()) + " measurements, " +
+                         std::to_string(protocol->events().size()) + " events");
+    plan.simulation->setProtocol(std::move(protocol));
+  }
   for (auto& inserter : inserters)
     if (inserter->actsDuringRun()) plan.simulation->addDuringRun(std::move(inserter));
   if (const auto overlap = plan.simulation->largestOverlap(); overlap.relative > kInitialOverlapTolerance) {

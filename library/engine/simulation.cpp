@@ -87,7 +87,7 @@ void Simulation::step() {
   const auto& periodic = settings_.topology.periodic;
   const bool closedFace = !(periodic[0] && periodic[1] && periodic[2]);
   const bool checkDomain = moved && closedFace && settings_.outsideDomain != OutsideDomain::Warn;
-  if (!runBoundaries_.empty() || !runInserters_.empty() || checkDomain) {
+  if (!runBoundaries_.empty() || !runInserters_.empty() || checkDomain || (protocol_ && protocol_->hasPending())) {
     idsBefore_ = particles_.id;
     changed = applyRunTimeChanges(dt, checkDomain);
   }
@@ -97,6 +97,7 @@ void Simulation::step() {
     updateGhosts();
   computeForces();
   kick(particles_, 0.5 * dt);  // the second half kick (integration.hpp)
+  if (protocol_) protocol_->afterStep(*this);  // events that fire now act in the next step (protocol.hpp)
 }
 
 // The first half kick and the drift in one pass over the particles (the integration is memory-bound), which
@@ -138,6 +139,17 @@ void Simulation::bookHeldWork() {
   energy_.heldWork += settings_.timeStep * power;
 }
 
+void Simulation::setWallEnabled(std::size_t wall, bool on) {
+  if (wallOn_.empty()) wallOn_.assign(walls_.size(), 1);
+  wallOn_.at(wall) = on;
+}
+
+void Simulation::setGravity(const Vec3& gravity) {
+  const double before = potentialEnergy();
+  settings_.gravity = gravity;
+  energy_.gravitySwitch += potentialEnergy() - before;
+}
+
 void Simulation::updateGhosts() {
   auto& p = particles_;
   for (std::size_t g = p.owned(); g < p.size(); ++g) {
@@ -158,6 +170,12 @@ std::unordered_map<std::uint64_t, ContactState> Simulation::touchingPairs(const 
 
 bool Simulation::applyRunTimeChanges(double dt, bool checkDomain) {
   std::size_t removedNow = checkDomain ? handleParticlesOutsideDomain() : 0, insertedNow = 0;
+  if (protocol_ && protocol_->hasPending()) {
+    removedByEvents_ = 0;
+    protocol_->applyPending(*this);
+    removedNow += removedByEvents_;
+    removed_ -= removedByEvents_;  // counted once, below
+  }
   if (!runBoundaries_.empty()) {
     const double before = kineticEnergy() + potentialEnergy();
     std::size_t byBoundaries = 0;
@@ -377,6 +395,7 @@ void Simulation::wallForces() {
   std::vector<WallContact> found;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Wall& wall = *walls_[w];
+    if (!wallEnabled(w)) continue;
     for (std::size_t i = 0; i < p.mobile(); ++i) {  // held particles are not pushed by walls
       const PairLaw& law = laws_(p.species[i], wall.species());
       found.clear();
@@ -454,7 +473,7 @@ double Simulation::mechanicalEnergy(std::size_t i) const {
 
 double auditedBalanceError(const EnergyBalance& e, const ContactEnergyLedger& c) {
   return (e.now + c.stored() + c.dissipated()) -
-         (e.start + c.storedAtStart + e.wallWork + e.heldWork + e.inserted - e.removed + e.wrapped);
+         (e.start + c.storedAtStart + e.wallWork + e.heldWork + e.inserted - e.removed + e.wrapped + e.gravitySwitch);
 }
 
 EnergyBalance Simulation::energyBalance() const {
@@ -500,7 +519,7 @@ Simulation::Overlap Simulation::largestOverlap() const {
   });
   std::vector<WallContact> found;
   for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (std::size_t i = 0; i < p.mobile(); ++i) {
+    for (std::size_t i = 0; i < p.mobile() && wallEnabled(w); ++i) {
       found.clear();
       walls_[w]->contacts(p.position[i], p.radius[i], found);
       for (const auto& contact : found)

@@ -12,6 +12,7 @@
 #include "boundaries/boundary.hpp"
 #include "insertion/inserter.hpp"
 #include "motion/held_motion.hpp"
+#include "protocol/protocol.hpp"
 #include "contact/contact_energy.hpp"
 #include "contact/contact_history.hpp"
 #include "contact/contact_table.hpp"
@@ -69,7 +70,8 @@ struct EnergyBalance {
   double inserted = 0;  // brought in by particles inserted during the run
   double removed = 0;   // carried out by particles removed during the run
   double wrapped = 0;   // potential energy jumps of particles wrapped across a periodic face along gravity
-  double dissipated() const { return start + wallWork + heldWork + inserted - removed + wrapped - now; }
+  double gravitySwitch = 0;  // potential energy changes when an event switched gravity
+  double dissipated() const { return start + wallWork + heldWork + inserted - removed + wrapped + gravitySwitch - now; }
 };
 
 struct ContactEnergyLedger;
@@ -92,6 +94,27 @@ class Simulation {
   // now and whenever a particle of such a species is created. Called once, before the first step.
   void holdParticles(std::vector<std::unique_ptr<HeldMotion>> motions, std::vector<std::int16_t> motionOfSpecies);
   const std::vector<std::unique_ptr<HeldMotion>>& heldMotions() const { return motions_; }
+  // The run's measurements and events (protocol/protocol.hpp); nullptr when the case has none.
+  void setProtocol(std::unique_ptr<Protocol> protocol) { protocol_ = std::move(protocol); }
+  const Protocol* protocol() const { return protocol_.get(); }
+  // What events do. A disabled wall does not touch particles (it still moves); a gravity switch books the
+  // change of potential energy; removal books the energy carried out. Called where particles may change.
+  void setWallEnabled(std::size_t wall, bool on);
+  bool wallEnabled(std::size_t wall) const { return wallOn_.empty() || wallOn_[wall]; }
+  void setGravity(const Vec3& gravity);
+  template <class Inside>
+  std::size_t removeFreeParticles(Inside&& inside) {
+    std::size_t n = 0;
+    for (std::size_t i = particles_.mobile(); i-- > 0;)
+      if (inside(particles_.position[i])) {
+        energy_.removed += mechanicalEnergy(i);
+        particles_.removeOwned(i);
+        ++n;
+      }
+    removed_ += n;
+    removedByEvents_ += n;
+    return n;
+  }
   std::size_t inserted() const { return inserted_; }
   std::size_t removed() const { return removed_; }
   std::size_t leftDomain() const { return leftDomain_; }  // deleted for leaving the domain (part of removed())
@@ -213,6 +236,9 @@ class Simulation {
   std::vector<std::unique_ptr<Boundary>> runBoundaries_;
   std::vector<std::unique_ptr<HeldMotion>> motions_;
   std::vector<std::int16_t> motionOfSpecies_;  // empty when nothing is held
+  std::unique_ptr<Protocol> protocol_;
+  std::vector<char> wallOn_;  // empty: every wall acts
+  std::size_t removedByEvents_ = 0;  // in this step's run-time changes
   bool heldMove_ = false;  // some held particles move (not all fixed)
   std::mt19937_64 rng_;
   std::size_t inserted_ = 0, removed_ = 0, leftDomain_ = 0;

@@ -86,6 +86,15 @@ void Simulation::saveState(BinaryWriter& out) const {
     saveParts(held, "motions", motions_);
     out.putSection("held_motions", held);
   }
+  if (protocol_) {  // a case with measurements or events writes and reads it
+    BinaryWriter protocol;
+    protocol_->saveState(protocol);
+    protocol.put(settings_.gravity);
+    protocol.put(energy_.gravitySwitch);
+    protocol.put<std::uint64_t>(wallOn_.size());
+    for (char on : wallOn_) protocol.put<std::uint8_t>(on);
+    out.putSection("protocol", protocol);
+  }
   if (settings_.energyAudit) {  // the same case writes and reads it
     BinaryWriter audit;
     for (const double* e : auditedEnergies(ledger_)) audit.put(*e);
@@ -157,6 +166,20 @@ void Simulation::restoreState(BinaryReader& in) {
     restoreParts(held, "motions", motions_);
     held.expectEnd();
   }
+  Vec3 gravity = settings_.gravity;
+  double gravitySwitch = 0;
+  std::vector<char> wallOn;
+  if (protocol_) {
+    BinaryReader protocol = in.section("protocol");
+    protocol_->restoreState(protocol);
+    gravity = protocol.getVec3();
+    gravitySwitch = protocol.get<double>();
+    if (!gravity.allFinite() || !std::isfinite(gravitySwitch)) protocol.fail("the gravity is not finite");
+    const auto walls = protocol.get<std::uint64_t>();
+    if (walls != 0 && walls != walls_.size()) protocol.fail("the wall switches are for another number of walls");
+    for (std::uint64_t k = 0; k < walls; ++k) wallOn.push_back(static_cast<char>(protocol.get<std::uint8_t>() != 0));
+    protocol.expectEnd();
+  }
   ContactEnergyLedger ledger;
   if (settings_.energyAudit) {
     BinaryReader audit = in.section("energy_audit");
@@ -186,6 +209,9 @@ void Simulation::restoreState(BinaryReader& in) {
   candidatePairs_ = candidates;
   energy_ = energy;
   energy_.heldWork = heldWork;
+  energy_.gravitySwitch = gravitySwitch;
+  settings_.gravity = gravity;
+  wallOn_ = std::move(wallOn);
   ledger_ = ledger;
   rng_ = rng;
   particles_ = std::move(particles);

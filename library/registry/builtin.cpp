@@ -7,6 +7,7 @@
 #include "insertion/size_distribution.hpp"
 #include "io/output.hpp"
 #include "motion/held_motion.hpp"
+#include "protocol/protocol.hpp"
 #include "registry/catalog.hpp"
 #include "stages/stage.hpp"
 #include "walls/wall.hpp"
@@ -23,6 +24,8 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerInserters(catalog);
   registerRoughBase(catalog);
   registerHeldMotions(catalog);
+  registerMeasurements(catalog);
+  registerActions(catalog);
   registerOutputs(catalog);
   registerCsvOutputs(catalog);
   registerHdf5Output(catalog);

@@ -1,0 +1,93 @@
+// The actions an event can take (kind 'action').
+#include <fmt/core.h>
+
+#include "core/box.hpp"
+#include "core/diagnostics.hpp"
+#include "core/text.hpp"
+#include "engine/build_context.hpp"
+#include "engine/simulation.hpp"
+#include "params/common_specs.hpp"
+#include "protocol/protocol.hpp"
+#include "registry/factory.hpp"
+
+namespace dpm {
+namespace {
+
+std::string pointText(const Vec3& x) {
+  return "(" + formatNumber(x.x()) + ", " + formatNumber(x.y()) + ", " + formatNumber(x.z()) + ")";
+}
+
+class WallSwitch final : public Action {
+ public:
+  WallSwitch(std::size_t wall, bool on) : wall_(wall), on_(on) {}
+  void apply(Simulation& s) const override { s.setWallEnabled(wall_, on_); }
+  std::string describe() const override { return std::string(on_ ? "enable" : "disable") + " walls[" + std::to_string(wall_) + "]"; }
+
+ private:
+  std::size_t wall_;
+  bool on_;
+};
+
+class RemoveParticles final : public Action {
+ public:
+  explicit RemoveParticles(const Box& box) : box_(box) {}
+  void apply(Simulation& s) const override {
+    const std::size_t n = s.removeFreeParticles([this](const Vec3& x) { return box_.contains(x); });
+    fmt::print("  removed {} particles\n", n);
+  }
+  std::string describe() const override { return "remove the free particles in " + pointText(box_.min) + " to " + pointText(box_.max) + " m"; }
+
+ private:
+  Box box_;
+};
+
+class SetGravity final : public Action {
+ public:
+  explicit SetGravity(const Vec3& g) : g_(g) {}
+  void apply(Simulation& s) const override { s.setGravity(g_); }
+  std::string describe() const override { return "gravity " + pointText(g_) + " m/s^2"; }
+
+ private:
+  Vec3 g_;
+};
+
+std::size_t wallIndex(const Params& p, const BuildContext& c) {
+  const auto wall = static_cast<std::size_t>(p.integer("wall"));
+  if (wall >= c.wallCount)
+    throw CaseError(p.whereOf("wall"), "there is no wall " + std::to_string(wall) + ": the case has " +
+                                           std::to_string(c.wallCount) + " walls (indices from 0)");
+  return wall;
+}
+
+}  // namespace
+
+void registerActions(Catalog& catalog) {
+  catalog.kind("action", "what an event does to the run");
+  for (const bool on : {false, true}) {
+    Spec s(on ? "enable_wall" : "disable_wall",
+           on ? "the wall acts on particles again (and is drawn)" : "the wall stops acting on particles (a gate opens); "
+                                                                    "it goes on moving, and is no longer drawn");
+    s.integer("wall", "the wall's index in 'walls' (from 0)").in(Range::nonNegative());
+    Factory<Action>::add(catalog, "action", std::move(s), [on](const Params& p, BuildContext& c) {
+      return std::make_unique<WallSwitch>(wallIndex(p, c), on);
+    });
+  }
+  {
+    Spec s("remove_particles", "removes the free particles whose centre is in a box (cut a fill level), booking "
+                               "their energy as removed");
+    s.section("region", boxSpec(), "the box");
+    Factory<Action>::add(catalog, "action", std::move(s), [](const Params& p, BuildContext&) {
+      return std::make_unique<RemoveParticles>(readBox(p, "region"));
+    });
+  }
+  {
+    Spec s("set_gravity", "switches gravity (tilt a chute once it is filled); the change of potential energy is booked "
+                          "in the energy balance");
+    s.vector("gravity", Dimension::Acceleration(), "the new gravitational acceleration");
+    Factory<Action>::add(catalog, "action", std::move(s), [](const Params& p, BuildContext&) {
+      return std::make_unique<SetGravity>(p.vector("gravity"));
+    });
+  }
+}
+
+}  // namespace dpm

@@ -1,0 +1,92 @@
+#include "protocol/build_protocol.hpp"
+
+#include <cctype>
+#include <set>
+
+#include "core/diagnostics.hpp"
+#include "engine/build_context.hpp"
+#include "protocol/condition.hpp"
+#include "registry/factory.hpp"
+
+namespace dpm {
+namespace {
+
+// The variables every condition has, before the measurements.
+const std::vector<std::string> kBuiltinVariables = {"t", "step", "particles"};
+
+bool isIdentifier(const std::string& name) {
+  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+}  // namespace
+
+Spec eventSpec() {
+  Spec s("event", "something that happens to the run at a time or when a condition becomes true");
+  s.string("name", "a name for the log and summary.json");
+  s.real("at", Dimension::Time(), "fire when the simulated time reaches this (give 'at' or 'when')").optional();
+  s.string("when", "fire when this muParser expression becomes nonzero, e.g. \"kinetic_energy < 1e-6 && t > 0.2\"; "
+                   "it may use t (s), step, particles (free particles now) and the names of the measurements")
+      .optional();
+  s.integer("check_every", "evaluate 'when' every this many steps (measurements cost a pass over the particles)")
+      .byDefault("1")
+      .in(Range::positive());
+  s.boolean("repeat", "with 'when': fire again each time the condition becomes true after being false")
+      .byDefault("false");
+  s.componentList("actions", "action", "what the event does, in order");
+  return s;
+}
+
+std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& context, Diagnostics& errors) {
+  const ParamsList& measurementItems = root.list("measurements");
+  const ParamsList& eventItems = root.list("events");
+  if (measurementItems.empty() && eventItems.empty()) return nullptr;
+  std::vector<std::string> names = kBuiltinVariables;
+  std::vector<std::unique_ptr<Measurement>> measurements;
+  for (const auto& item : measurementItems) {
+    const std::string name = item.string("name");
+    if (!isIdentifier(name))
+      errors.error(item.whereOf("name"), "a measurement's name is letters, digits and '_', starting with a letter "
+                                         "(conditions use it as a variable), got '" + name + "'");
+    else if (std::find(names.begin(), names.end(), name) != names.end())
+      errors.error(item.whereOf("name"), "the name '" + name + "' is taken (by another measurement, or by t, step, "
+                                         "particles)");
+    names.push_back(name);
+    try {
+      measurements.push_back(Factory<Measurement>::make(item, context));
+    } catch (const CaseError& e) {
+      for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
+    }
+  }
+  std::vector<Event> events;
+  for (const auto& item : eventItems) {
+    Event e;
+    e.name = item.string("name");
+    if (item.has("at") == item.has("when"))
+      errors.error(item.where, "an event needs either 'at' (a time) or 'when' (a condition)");
+    if (item.has("at")) e.at = item.real("at");
+    if (item.has("when")) {
+      std::string problem;
+      e.when = Condition::compile(item.string("when"), names, problem);
+      if (!e.when) errors.error(item.whereOf("when"), problem);
+    }
+    e.checkEvery = item.integer("check_every");
+    e.repeat = item.boolean("repeat");
+    if (e.repeat && !item.has("when")) errors.error(item.whereOf("repeat"), "'repeat' needs a condition ('when')");
+    for (const auto& a : item.list("actions")) {
+      try {
+        e.actions.push_back(Factory<Action>::make(a, context));
+      } catch (const CaseError& err) {
+        for (const auto& d : err.diagnostics().items()) errors.error(d.where, d.message);
+      }
+    }
+    if (item.list("actions").empty()) errors.error(item.whereOf("actions"), "an event needs at least one action");
+    events.push_back(std::move(e));
+  }
+  names.erase(names.begin(), names.begin() + static_cast<long>(kBuiltinVariables.size()));
+  return std::make_unique<Protocol>(std::move(names), std::move(measurements), std::move(events));
+}
+
+}  // namespace dpm

@@ -1,0 +1,193 @@
+// The measurement types (kind 'measurement'). Each is over the free particles (held ones are scenery), of
+// the species listed (all when none are), and, where it takes one, inside a box.
+#include <algorithm>
+#include <limits>
+
+#include "core/box.hpp"
+#include "core/diagnostics.hpp"
+#include "engine/build_context.hpp"
+#include "engine/simulation.hpp"
+#include "params/common_specs.hpp"
+#include "protocol/measurement.hpp"
+#include "registry/factory.hpp"
+
+namespace dpm {
+namespace {
+
+// Which particles a measurement counts: by species (all if none are named) and, optionally, inside a box.
+class Selection {
+ public:
+  Selection(const Params& p, BuildContext& context, bool hasRegion) {
+    if (p.has("species"))
+      for (const auto& name : p.strings("species")) species_.push_back(context.species.index(name));
+    if (hasRegion && p.has("region")) box_ = readBox(p, "region");
+  }
+  template <class Visit>
+  void forEach(const Simulation& s, Visit&& visit) const {
+    const auto& p = s.particles();
+    for (std::size_t i = 0; i < p.mobile(); ++i) {
+      if (!species_.empty() && std::find(species_.begin(), species_.end(), p.species[i]) == species_.end()) continue;
+      if (box_ && !box_->contains(p.position[i])) continue;
+      visit(i);
+    }
+  }
+
+ private:
+  std::vector<int> species_;
+  std::optional<Box> box_;
+};
+
+int axisOf(const Params& p) { return p.string("component")[0] - 'x'; }
+
+class KineticEnergy final : public Measurement {
+ public:
+  KineticEnergy(const Params& p, BuildContext& c) : selection_(p, c, true) {}
+  double value(const Simulation& s) const override {
+    const auto& p = s.particles();
+    double e = 0;
+    selection_.forEach(s, [&](std::size_t i) {
+      e += 0.5 * p.mass(i) * p.velocity[i].squaredNorm() + 0.5 * p.angularVelocity[i].squaredNorm() / p.invInertia[i];
+    });
+    return e;
+  }
+  std::string unit() const override { return "J"; }
+
+ private:
+  Selection selection_;
+};
+
+class Count final : public Measurement {
+ public:
+  Count(const Params& p, BuildContext& c, bool mass) : selection_(p, c, true), mass_(mass) {}
+  double value(const Simulation& s) const override {
+    double total = 0;
+    selection_.forEach(s, [&](std::size_t i) { total += mass_ ? s.particles().mass(i) : 1.0; });
+    return total;
+  }
+  std::string unit() const override { return mass_ ? "kg" : "1"; }
+
+ private:
+  Selection selection_;
+  bool mass_;
+};
+
+class CentreOfMass final : public Measurement {
+ public:
+  CentreOfMass(const Params& p, BuildContext& c) : selection_(p, c, true), axis_(axisOf(p)) {}
+  double value(const Simulation& s) const override {
+    const auto& p = s.particles();
+    double moment = 0, mass = 0;
+    selection_.forEach(s, [&](std::size_t i) {
+      moment += p.mass(i) * p.position[i][axis_];
+      mass += p.mass(i);
+    });
+    return mass > 0 ? moment / mass : std::numeric_limits<double>::quiet_NaN();
+  }
+  std::string unit() const override { return "m"; }
+
+ private:
+  Selection selection_;
+  int axis_;
+};
+
+// The front of a flow: the largest coordinate along an axis of any selected particle's centre.
+class LargestPosition final : public Measurement {
+ public:
+  LargestPosition(const Params& p, BuildContext& c) : selection_(p, c, true), axis_(axisOf(p)) {}
+  double value(const Simulation& s) const override {
+    double largest = -std::numeric_limits<double>::infinity();
+    selection_.forEach(s, [&](std::size_t i) { largest = std::max(largest, s.particles().position[i][axis_]); });
+    return largest;
+  }
+  std::string unit() const override { return "m"; }
+
+ private:
+  Selection selection_;
+  int axis_;
+};
+
+// The force the particles exerted on a wall in the last step (walls/wall.hpp), one component.
+class WallForce final : public Measurement {
+ public:
+  WallForce(const Params& p, std::size_t wall) : wall_(wall), axis_(axisOf(p)) {}
+  double value(const Simulation& s) const override { return s.walls().at(wall_)->force[axis_]; }
+  std::string unit() const override { return "N"; }
+
+ private:
+  std::size_t wall_;
+  int axis_;
+};
+
+void declareSelection(Spec& s, bool region) {
+  s.references("species", "species", "only particles of these species (default: every free particle)").optional();
+  if (region) s.section("region", boxSpec(), "only particles whose centre is in this box (default: all)").optional();
+}
+
+void declareName(Spec& s) {
+  s.string("name", "the name conditions and the series use (letters, digits and '_', starting with a letter)");
+}
+
+void declareComponent(Spec& s) { s.choice("component", {"x", "y", "z"}, "which component"); }
+
+}  // namespace
+
+void registerMeasurements(Catalog& catalog) {
+  catalog.kind("measurement", "a named quantity of the run, for event conditions and the measurement_series output");
+  {
+    Spec s("kinetic_energy", "kinetic energy (translational + rotational) of the free particles selected, J");
+    declareName(s);
+    declareSelection(s, true);
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+      return std::make_unique<KineticEnergy>(p, c);
+    });
+  }
+  {
+    Spec s("count", "how many free particles are selected (in a box: a fill level, what is left in a silo)");
+    declareName(s);
+    declareSelection(s, true);
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+      return std::make_unique<Count>(p, c, false);
+    });
+  }
+  {
+    Spec s("mass", "the mass of the free particles selected, kg");
+    declareName(s);
+    declareSelection(s, true);
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+      return std::make_unique<Count>(p, c, true);
+    });
+  }
+  {
+    Spec s("centre_of_mass", "one coordinate of the centre of mass of the free particles selected, m (NaN if none)");
+    declareName(s);
+    declareSelection(s, true);
+    declareComponent(s);
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+      return std::make_unique<CentreOfMass>(p, c);
+    });
+  }
+  {
+    Spec s("largest_position", "the largest coordinate of any selected particle's centre (the front of a flow), m");
+    declareName(s);
+    declareSelection(s, true);
+    declareComponent(s);
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+      return std::make_unique<LargestPosition>(p, c);
+    });
+  }
+  {
+    Spec s("wall_force", "one component of the force the particles exerted on a wall in the last step, N");
+    declareName(s);
+    s.integer("wall", "the wall's index in 'walls' (from 0)").in(Range::nonNegative());
+    declareComponent(s);
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+      const auto wall = static_cast<std::size_t>(p.integer("wall"));
+      if (wall >= c.wallCount)
+        throw CaseError(p.whereOf("wall"), "there is no wall " + std::to_string(wall) + ": the case has " +
+                                               std::to_string(c.wallCount) + " walls (indices from 0)");
+      return std::make_unique<WallForce>(p, wall);
+    });
+  }
+}
+
+}  // namespace dpm
