@@ -9,6 +9,7 @@
 #include <vtkTypeInt64Array.h>
 
 #include "engine/simulation.hpp"
+#include "io/clip_to_box.hpp"
 #include "io/particle_index.hpp"
 
 namespace dpm {
@@ -113,7 +114,10 @@ vtkSmartPointer<vtkPolyData> wallSurfaces(const Simulation& s) {
   wallIndex->SetName("wall");
   auto force = emptyVectorArray("force");
   for (std::size_t w = 0; w < s.walls().size(); ++w) {
-    const SurfaceMesh mesh = s.walls()[w]->surface(s.settings().domain);
+    // Only what is inside the domain: a wall that left it draws no polygon, and the file stays in the series
+    // (with no cells), so that ParaView's time series has a walls file for every snapshot.
+    const Box& domain = s.settings().domain;
+    const SurfaceMesh mesh = clipMeshToBox(s.walls()[w]->surface(domain), domain);
     const vtkIdType base = points->GetNumberOfPoints();
     for (const auto& x : mesh.points) points->InsertNextPoint(x.data());
     for (const auto& polygon : mesh.polygons) {

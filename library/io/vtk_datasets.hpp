@@ -19,7 +19,8 @@ std::vector<int> coordinationNumbers(const ParticleStore& p, const std::vector<C
 
 // Owned particles as points with a vertex cell each; `coordination` in store order.
 vtkSmartPointer<vtkUnstructuredGrid> particleGrid(const ParticleStore& p, const std::vector<int>& coordination);
-// Every wall's surface at its current position, clipped to the domain.
+// Every wall's surface at its current position, clipped to the domain (io/clip_to_box.hpp): a wall outside
+// the domain has no cells.
 vtkSmartPointer<vtkPolyData> wallSurfaces(const Simulation& s);
 // One line per contact record: between the two centres, or from the centre to the contact point for a
 // wall. A partner across a periodic face is drawn at its periodic image, next to the first particle.
