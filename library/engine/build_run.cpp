@@ -108,11 +108,11 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
     std::vector<FilesOfComponent> files;
     for (std::size_t k = 0; k < plan.outputs.size(); ++k)
       files.push_back({root.list("outputs")[k].where,
-                       "output " + std::to_string(k + 1) + " ('" + root.list("outputs")[k].type + "')",
+                       "outputs[" + std::to_string(k) + "] ('" + root.list("outputs")[k].type + "')",
                        plan.outputs[k]->fileNames(), root.list("outputs")[k].has("file")});
     for (std::size_t k = 0; k < plan.stages.size(); ++k)
       files.push_back({root.list("stages")[k].where,
-                       "stage " + std::to_string(k + 1) + " ('" + root.list("stages")[k].type + "')",
+                       "stages[" + std::to_string(k) + "] ('" + root.list("stages")[k].type + "')",
                        plan.stages[k]->fileNames(), root.list("stages")[k].has("file")});
     checkDistinctFiles(files, errors);
   }
@@ -251,13 +251,13 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
     };
     auto describe = [&](std::uint64_t id) {
       const std::size_t k = insertionOf(id);
-      return "particle " + std::to_string(id) + " (from insertion " + std::to_string(k + 1) + " at line " +
+      return "particle " + std::to_string(id) + " (from particles[" + std::to_string(k) + "] at line " +
              std::to_string(insertions[k].where.line) + ")";
     };
     const std::uint64_t later = overlap.wall < 0 ? overlap.second : overlap.first;
     const std::string what = overlap.wall < 0
                                  ? describe(overlap.first) + " and " + describe(overlap.second)
-                                 : describe(overlap.first) + " and wall " + std::to_string(overlap.wall + 1) +
+                                 : describe(overlap.first) + " and walls[" + std::to_string(overlap.wall) + "]" +
                                        " (line " + std::to_string(root.list("walls")[overlap.wall].where.line) + ")";
     errors.error(insertions[insertionOf(later)].where,
                  "particles overlap at the start: " + what + " overlap by " + formatNumber(overlap.depth) + " m (" +

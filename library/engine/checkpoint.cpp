@@ -38,7 +38,7 @@ void collectDifferences(const nlohmann::json& was, const nlohmann::json& now, co
   }
   if (was.is_array() && now.is_array() && was.size() == now.size()) {
     for (std::size_t i = 0; i < was.size(); ++i)
-      collectDifferences(was[i], now[i], path + "[" + std::to_string(i + 1) + "]", out);
+      collectDifferences(was[i], now[i], path + "[" + std::to_string(i) + "]", out);
     return;
   }
   if (was != now) out.push_back(path);
@@ -57,7 +57,7 @@ SourceLocation locate(const Node& tree, const std::string& path) {
     node = next;
     at = node->where;
     if (bracket != std::string::npos && node->isSequence()) {
-      const std::size_t index = std::stoul(part.substr(bracket + 1)) - 1;
+      const std::size_t index = std::stoul(part.substr(bracket + 1));
       if (index >= node->items.size()) break;
       node = &node->items[index];
       at = node->where;
@@ -171,11 +171,11 @@ void restoreCheckpoint(RunPlan& plan, const CheckpointContents& checkpoint, cons
   simulation.expectEnd();
   for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
     if (k < checkpoint.outputs.size() && checkpoint.outputs[k].type == plan.outputTypes.at(k)) {
-      BinaryReader state(checkpoint.outputs[k].state, "the checkpoint's state of output " + std::to_string(k + 1));
+      BinaryReader state(checkpoint.outputs[k].state, "the checkpoint's state of outputs[" + std::to_string(k) + "]");
       plan.outputs[k]->resume(runFolder, state);
       state.expectEnd();
     } else {
-      notes.push_back("output " + std::to_string(k + 1) + " (" + plan.outputTypes.at(k) +
+      notes.push_back("outputs[" + std::to_string(k) + "] (" + plan.outputTypes.at(k) +
                       ") is new since the checkpoint: its files start now");
       plan.outputs[k]->open(runFolder);
     }

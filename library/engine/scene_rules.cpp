@@ -19,7 +19,7 @@ void checkWallsAgainstPeriodicAxes(const std::vector<std::unique_ptr<Wall>>& wal
       axis[a] = 1;
       if (wall.invariantAlong(axis)) continue;
       const std::string name = std::string(1, char('x' + a));
-      const std::string which = "wall " + std::to_string(k + 1) + " ('" + wallParams[k].type + "')";
+      const std::string which = "walls[" + std::to_string(k) + "] ('" + wallParams[k].type + "')";
       const std::string fix = "; make the wall parallel to " + name + " or remove the periodic boundary in " + name;
       if (wall.unbounded()) {
         errors.error(wallParams[k].where, which + " crosses the periodic axis " + name +

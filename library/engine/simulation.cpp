@@ -329,7 +329,7 @@ void Simulation::wallForces() {
         c.normal = -contact.normal;  // from the particle towards the wall
         c.overlap = p.radius[i] - contact.distance;
         if (c.overlap > settings_.maxOverlapFraction * p.radius[i])
-          tooDeep(p.id[i], "wall " + std::to_string(w + 1), c.overlap, p.radius[i]);
+          tooDeep(p.id[i], "walls[" + std::to_string(w) + "]", c.overlap, p.radius[i]);
         c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
         c.leverJ = 0;
         const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;

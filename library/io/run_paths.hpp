@@ -16,7 +16,7 @@ bool isPlainFileName(const std::string& name);
 // The files of one output or stage, as names in the run folder; '*' stands for a snapshot number.
 struct FilesOfComponent {
   SourceLocation where;
-  std::string what;  // "output 2 ('vtk')"
+  std::string what;  // "outputs[1] ('vtk')": 0-based, as the case path
   std::vector<std::string> files;
   bool named = true;  // whether its files are named by a 'file' key (else they are fixed, like the vtk series)
 };

@@ -412,7 +412,7 @@ class Validator {
           return;
         }
         for (std::size_t i = 0; i < n.items.size(); ++i) {
-          const std::string itemContext = "'" + p.name + "' item " + std::to_string(i + 1);
+          const std::string itemContext = p.name + "[" + std::to_string(i) + "]";  // 0-based, as the case path
           list.push_back(p.type == ParamType::SectionList ? map(n.items[i], *p.section, itemContext, false)
                                                           : component(n.items[i], p, itemContext));
           if (p.section)

@@ -87,8 +87,8 @@ void registerAxisymmetricWall(Catalog& catalog) {
     std::vector<ProfilePoint> profile;
     for (std::size_t k = 0; k < radii.size(); ++k) {
       if (k && radii[k] == radii[k - 1] && heights[k] == heights[k - 1])
-        throw CaseError(p.whereOf("radii"), "profile points " + std::to_string(k) + " and " + std::to_string(k + 1) +
-                                                " coincide");
+        throw CaseError(p.whereOf("radii"), "profile points [" + std::to_string(k - 1) + "] and [" + std::to_string(k) +
+                                                "] of 'radii' and 'heights' coincide");
       profile.push_back({radii[k], heights[k]});
     }
     return std::make_unique<AxisymmetricWall>(context.speciesIndex(p, "species"), p.vector("point"), p.vector("axis"),

@@ -22,8 +22,8 @@ void registerPolygonWall(Catalog& catalog) {
     std::vector<Triangle> fan;
     for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
       if (std::abs((corners[k + 1] - corners[0]).dot(normal.normalized())) > 1e-9 * scale)
-        throw CaseError(p.whereOf("corners"), "the corners of the polygon are not in one plane (corner " +
-                                                  std::to_string(k + 2) + ")");
+        throw CaseError(p.whereOf("corners"), "the corners of the polygon are not in one plane (corners[" +
+                                                  std::to_string(k + 1) + "])");
       fan.push_back({corners[0], corners[k], corners[k + 1]});
     }
     return std::make_unique<TriangleWall>(context.speciesIndex(p, "species"), std::move(fan),

@@ -1,5 +1,5 @@
 # A duplicate key: 'density' is given twice in the same species map.
-# expect: duplicate_key.yaml:10:5: error: duplicate key 'density' in 'species' item 1 (first given at 9:5)
+# expect: duplicate_key.yaml:10:5: error: duplicate key 'density' in species[0] (first given at 9:5)
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

@@ -2,7 +2,7 @@
 <!-- Several independent errors in one file: all of them must be reported together, in one pass. -->
 <!-- expect: many_errors_reported_together.xml:11:25: error: 'end_time' in 'simulation' is out of range: -1 (s) is not > 0 -->
 <!-- expect: many_errors_reported_together.xml:11:40: error: 'gravity' in 'simulation' must have 3 components, got 2 -->
-<!-- expect: many_errors_reported_together.xml:15:46: error: unknown key 'colour' in 'species' item 1; valid keys: 'name', 'density' -->
+<!-- expect: many_errors_reported_together.xml:15:46: error: unknown key 'colour' in species[0]; valid keys: 'name', 'density' -->
 <!-- expect: many_errors_reported_together.xml:18:48: error: unknown key 'stifness' in normal_force 'linear_spring_dashpot'; did you mean 'stiffness'? -->
 <!-- expect: many_errors_reported_together.xml:21:79: error: 'radius' in insertion 'particle': the unit of '2 kg' is kg, but 'radius' expects m -->
 <!-- expect: many_errors_reported_together.xml:24:17: error: unknown wall type 'plan'; did you mean 'plane'? (valid wall types: 'axisymmetric', 'cylinder', 'intersection', 'mesh', 'plane', 'polygon') -->

@@ -1,7 +1,7 @@
 # Several independent errors in one file: all of them must be reported together, in one pass.
 # expect: many_errors_reported_together.yaml:10:13: error: 'end_time' in 'simulation' is out of range: -1 (s) is not > 0
 # expect: many_errors_reported_together.yaml:12:12: error: 'gravity' in 'simulation' must have 3 components, got 2
-# expect: many_errors_reported_together.yaml:15:41: error: unknown key 'colour' in 'species' item 1; valid keys: 'name', 'density'
+# expect: many_errors_reported_together.yaml:15:41: error: unknown key 'colour' in species[0]; valid keys: 'name', 'density'
 # expect: many_errors_reported_together.yaml:18:43: error: unknown key 'stifness' in normal_force 'linear_spring_dashpot'; did you mean 'stiffness'?
 # expect: many_errors_reported_together.yaml:21:78: error: 'radius' in insertion 'particle': the unit of '2 kg' is kg, but 'radius' expects m
 # expect: many_errors_reported_together.yaml:24:12: error: unknown wall type 'plan'; did you mean 'plane'? (valid wall types: 'axisymmetric', 'cylinder', 'intersection', 'mesh', 'plane', 'polygon')

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- A component without 'type': the wall cannot be identified; the message lists the valid wall types. -->
-<!-- expect: missing_component_type.xml:18:5: error: missing key 'type' for a wall in 'walls' item 1; valid wall types: 'axisymmetric', 'cylinder', 'intersection', 'mesh', 'plane', 'polygon' -->
+<!-- expect: missing_component_type.xml:18:5: error: missing key 'type' for a wall in walls[0]; valid wall types: 'axisymmetric', 'cylinder', 'intersection', 'mesh', 'plane', 'polygon' -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

@@ -1,5 +1,5 @@
 # A value out of range: a negative density.
-# expect: out_of_range_negative_density.yaml:9:14: error: 'density' in 'species' item 1 is out of range: -2500 (kg m^-3) is not > 0
+# expect: out_of_range_negative_density.yaml:9:14: error: 'density' in species[0] is out of range: -2500 (kg m^-3) is not > 0
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

@@ -1,7 +1,7 @@
 # Issue 10.6: a plane wall across a periodic axis was accepted; a particle then wrapped round behind it and
 # the run failed later with a misleading 'contact is too soft'. A wall parallel to the axis (x-normal) is fine.
-# expect: periodic_axis_crosses_plane_wall.yaml:18:5: error: wall 2 ('plane') crosses the periodic axis z: particles leaving through a periodic face would re-enter behind it; make the wall parallel to z or remove the periodic boundary in z
-# expect: periodic_axis_crosses_plane_wall.yaml:19:5: error: wall 3 ('cylinder') crosses the periodic axis z
+# expect: periodic_axis_crosses_plane_wall.yaml:18:5: error: walls[1] ('plane') crosses the periodic axis z: particles leaving through a periodic face would re-enter behind it; make the wall parallel to z or remove the periodic boundary in z
+# expect: periodic_axis_crosses_plane_wall.yaml:19:5: error: walls[2] ('cylinder') crosses the periodic axis z
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.04, 0.04, 0.04]}

@@ -1,5 +1,5 @@
 # A bounded wall (a polygon) longer than the period of a periodic axis: walls have no periodic images.
-# expect: periodic_axis_polygon_beyond_period.yaml:15:5: error: wall 1 ('polygon') reaches beyond the domain along the periodic axis x (it spans -0.01 to 0.05 m, the period 0 to 0.04 m)
+# expect: periodic_axis_polygon_beyond_period.yaml:15:5: error: walls[0] ('polygon') reaches beyond the domain along the periodic axis x (it spans -0.01 to 0.05 m, the period 0 to 0.04 m)
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.04, 0.04, 0.04]}

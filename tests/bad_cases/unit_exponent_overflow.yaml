@@ -1,5 +1,5 @@
 # A unit error: the exponent in 'kg/m^4294967299' overflows; it must be rejected, not wrapped round to kg/m^3.
-# expect: unit_exponent_overflow.yaml:10:14: error: 'density' in 'species' item 1: 
+# expect: unit_exponent_overflow.yaml:10:14: error: 'density' in species[0]: 
 # expect: m^4294967299
 simulation:
   end_time: 0.01 s

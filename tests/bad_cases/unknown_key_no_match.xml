@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- An unknown key with no close match: the message lists the valid keys of a species. -->
-<!-- expect: unknown_key_no_match.xml:9:46: error: unknown key 'colour' in 'species' item 1; valid keys: 'name', 'density' -->
+<!-- expect: unknown_key_no_match.xml:9:46: error: unknown key 'colour' in species[0]; valid keys: 'name', 'density' -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

@@ -1,5 +1,5 @@
 # A wrong type: a map where a number is expected ('density').
-# expect: wrong_type_map_for_number.yaml:9:5: error: 'density' in 'species' item 1 must be a number, got a map
+# expect: wrong_type_map_for_number.yaml:9:5: error: 'density' in species[0] must be a number, got a map
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

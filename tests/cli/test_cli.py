@@ -179,7 +179,7 @@ walls:
         self.assertEqual(run.returncode, 1, run.stdout + run.stderr)
         # Stopped by the overlap guard, the domain check (outside_domain: stop, the default) or the finite-state
         # check; each names particle 0.
-        self.assertRegex(run.stderr, r"particle 0 (has a non-finite state|and wall \d overlap by|left the domain)")
+        self.assertRegex(run.stderr, r"particle 0 (has a non-finite state|and walls\[\d+\] overlap by|left the domain)")
 
     def test_run_name_cannot_lead_out_of_the_working_folder(self):
         # Issue 10.7: `simulation.name: ../../escape` without -o made the run folder two levels up.

@@ -182,7 +182,7 @@ class Restart(unittest.TestCase):
         changed.write_text(CASE.read_text().replace("friction: 0.5", "friction: 0.6"))
         r = dpmapp("run", changed, "--restart", checkpoints(self.straight)[0])
         self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("contact_laws[1].tangential.friction", r.stderr)
+        self.assertIn("contact_laws[0].tangential.friction", r.stderr)
         self.assertIn(f"{changed}:", r.stderr)  # file:line of the changed key
 
     def test_run_folder_holds_the_case_the_effective_case_and_a_summary(self):

@@ -141,7 +141,7 @@ TEST(SceneRules, IntersectionWallsAgainstAPeriodicAxis) {
   const std::string wedge = "walls: [{type: intersection, species: steel, faces: [" + face("0.02, 0, 0.01", "1, 0, -1") +
                             ", " + face("0.02, 0, 0.01", "-1, 0, -1") + "]}]\n";
   const std::string message = refusal("wedge_across_axis", scene + wedge);
-  EXPECT_NE(message.find("wall 1 ('intersection') crosses the periodic axis x"), std::string::npos) << message;
+  EXPECT_NE(message.find("walls[0] ('intersection') crosses the periodic axis x"), std::string::npos) << message;
 }
 
 // A pair with no law of its own takes the harmonic mean of the two species' laws (springs in series, the case
