@@ -43,7 +43,8 @@ def run_once(dpmapp, case, workdir):
     if r.returncode != 0:
         sys.exit(f"{case.name} failed:\n{r.stdout}\n{r.stderr}")
     summary = json.loads((folder / "summary.json").read_text())
-    rows = list(csv.DictReader((folder / "energy.csv").open()))
+    # Header cells are 'name [unit]' (docs/output-layout.md, "CSV"): keyed here by the name alone.
+    rows = [{k.split(" [", 1)[0]: v for k, v in row.items()} for row in csv.DictReader((folder / "energy.csv").open())]
     ke = lambda row: float(row["translational_energy"])
     return {
         "particles": summary["particles"]["now"],

@@ -140,6 +140,12 @@ add_test(NAME examples_short
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_examples.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(examples_short PROPERTIES LABELS "cli" TIMEOUT 300)
 
+# Every column of every CSV output has its SI unit in the header ('time [s]'), the one the docs give.
+add_test(NAME csv_units
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_csv_units.py $<TARGET_FILE:dpmapp>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(csv_units PROPERTIES LABELS "cli" TIMEOUT 120)
+
 # Every test above runs with TMPDIR=<build>/test-tmp, after test_tmp_reset and before test_tmp_clean: ctest
 # adds both to any selection of tests and starts the cleanup only once all of them are done, also under -j.
 get_property(dpm_script_tests DIRECTORY PROPERTY TESTS)

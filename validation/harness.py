@@ -37,10 +37,16 @@ def variant(case, **changes):
     return out
 
 
+def column_name(header_cell):
+    """'time' for the header cell 'time [s]': dpmapp's CSV headers give each column's unit in brackets
+    (docs/output-layout.md, "CSV"); the checks name columns without it."""
+    return header_cell.split(" [", 1)[0].strip()
+
+
 def read_csv(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return {key: [float(r[key]) for r in rows] for key in rows[0]} if rows else {}
+    return {column_name(key): [float(r[key]) for r in rows] for key in rows[0]} if rows else {}
 
 
 def read_csv_json(path):

@@ -1,7 +1,9 @@
 // Outputs 'particle_trace' and 'energy_series': CSV time series for checks and plots. The trace records
 // the full state of the first few particles (validation cases have one or two); the energy series records
 // global quantities of every particle. Rows are flushed as they are written, so a stopped run keeps them;
-// a restart cuts the file back to its length at the checkpoint and appends from there.
+// a restart cuts the file back to its length at the checkpoint and appends from there. Every header cell is
+// `name [unit]` with the SI unit ("1" for counts, ids and steps), as the HDF5 datasets' unit attributes spell
+// them: the file says what its numbers are (docs/output-layout.md, "CSV").
 #include <fstream>
 #include <iomanip>
 
@@ -21,6 +23,19 @@ constexpr std::uint32_t kStateVersion = 1;
 // A checkpointed CSV longer than this is damage, not data (a row is ~200 bytes; 2^40 bytes is 5e9 rows).
 constexpr std::uint64_t kMaxCsvBytes = std::uint64_t{1} << 40;
 
+// One column of a CSV series: its name and its SI unit.
+struct CsvColumn {
+  std::string name, unit;
+};
+
+// "step [1],time [s],...": pandas keeps the cells as column names, numpy's genfromtxt(names=True) turns them
+// into step_1, time_s; python/dpmapp reads name and unit apart.
+std::string headerLine(const std::vector<CsvColumn>& columns) {
+  std::string line;
+  for (const auto& c : columns) line += (line.empty() ? "" : ",") + c.name + " [" + c.unit + "]";
+  return line;
+}
+
 class CsvOutput : public Output {
  public:
   CsvOutput(const Params& p, std::string type)
@@ -31,7 +46,7 @@ class CsvOutput : public Output {
     path_ = folder / file_;
     out_.open(path_, std::ios::trunc);
     if (!out_) throw RunError("cannot write '" + path_.string() + "'");
-    out_ << std::setprecision(17) << header() << "\n";
+    out_ << std::setprecision(17) << headerLine(columns()) << "\n";
     flush();
   }
   bool due(const Simulation& s) override { return schedule_.due(s); }
@@ -77,7 +92,7 @@ class CsvOutput : public Output {
   }
 
  protected:
-  virtual std::string header() const = 0;
+  virtual std::vector<CsvColumn> columns() const = 0;
   virtual void rows(const Simulation& s, std::ostream& out) const = 0;
 
  private:
@@ -104,8 +119,11 @@ class ParticleTrace final : public CsvOutput {
       : CsvOutput(p, "particle_trace"), count_(static_cast<std::size_t>(p.integer("max_particles"))) {}
 
  private:
-  std::string header() const override {
-    return "step,time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,radius";
+  std::vector<CsvColumn> columns() const override {
+    return {{"step", "1"},   {"time", "s"},     {"id", "1"},       {"x", "m"},       {"y", "m"},       {"z", "m"},
+            {"vx", "m/s"},   {"vy", "m/s"},     {"vz", "m/s"},     {"wx", "rad/s"},  {"wy", "rad/s"},  {"wz", "rad/s"},
+            {"fx", "N"},     {"fy", "N"},       {"fz", "N"},       {"tx", "N m"},    {"ty", "N m"},    {"tz", "N m"},
+            {"radius", "m"}};
   }
   void rows(const Simulation& s, std::ostream& out) const override {
     const auto& p = s.particles();
@@ -124,8 +142,9 @@ class EnergySeries final : public CsvOutput {
   EnergySeries(const Params& p) : CsvOutput(p, "energy_series") {}
 
  private:
-  std::string header() const override {
-    return "step,time,translational_energy,rotational_energy,contacts,particles,candidate_pairs";
+  std::vector<CsvColumn> columns() const override {
+    return {{"step", "1"},     {"time", "s"},      {"translational_energy", "J"}, {"rotational_energy", "J"},
+            {"contacts", "1"}, {"particles", "1"}, {"candidate_pairs", "1"}};
   }
   void rows(const Simulation& s, std::ostream& out) const override {
     out << s.steps() << ',' << s.time() << ',' << s.translationalEnergy() << ',' << s.rotationalEnergy() << ','
@@ -141,10 +160,14 @@ class EnergyBalanceSeries final : public CsvOutput {
   EnergyBalanceSeries(const Params& p) : CsvOutput(p, "energy_balance") {}
 
  private:
-  std::string header() const override {
-    return "step,time,kinetic,potential,stored_normal,stored_adhesion,stored_tangential,stored_rolling,stored_torsion,"
-           "dissipated_normal,dissipated_tangential,dissipated_rolling,dissipated_torsion,work_by_walls,inserted,"
-           "removed,periodic_wrapping,at_start,balance_error";
+  std::vector<CsvColumn> columns() const override {
+    std::vector<CsvColumn> c = {{"step", "1"}, {"time", "s"}};
+    for (const char* energy : {"kinetic", "potential", "stored_normal", "stored_adhesion", "stored_tangential",
+                               "stored_rolling", "stored_torsion", "dissipated_normal", "dissipated_tangential",
+                               "dissipated_rolling", "dissipated_torsion", "work_by_walls", "inserted", "removed",
+                               "periodic_wrapping", "at_start", "balance_error"})
+      c.push_back({energy, "J"});
+    return c;
   }
   void rows(const Simulation& s, std::ostream& out) const override {
     const EnergyBalance e = s.energyBalance();

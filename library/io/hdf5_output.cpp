@@ -9,6 +9,7 @@
 #include "engine/build_context.hpp"
 #include "engine/simulation.hpp"
 #include "io/binary_stream.hpp"
+#include "io/case_record.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output.hpp"
 #include "io/snapshot_schedule.hpp"
@@ -95,6 +96,16 @@ void writeSpecies(const Hdf5File& f, const SpeciesTable& species) {
   }
 }
 
+// The case, once per file: /case with the case as given, its format and path, and the effective case (the
+// run folder's case.<format> and run.yaml), so that the file says what ran without the folder beside it.
+void writeCase(const Hdf5File& f, const CaseRecord& record) {
+  const H5Handle group = f.createGroup(f.root(), "case");
+  f.setAttribute(group.get(), "text", record.text);
+  f.setAttribute(group.get(), "format", record.format);
+  f.setAttribute(group.get(), "path", record.path);
+  f.setAttribute(group.get(), "effective", record.effective);
+}
+
 void writeContacts(const Hdf5File& f, hid_t snapshot, const std::vector<ContactRecord>& contacts) {
   const H5Handle group = f.createGroup(snapshot, "contacts");
   const std::size_t n = contacts.size();
@@ -140,6 +151,7 @@ class Hdf5Output final : public Output {
     f.createSeries(f.root(), "time", H5T_IEEE_F64LE, "s", "simulated time of each snapshot");
     f.createSeries(f.root(), "step", H5T_STD_I64LE, "1", "time step number of each snapshot");
     f.createGroup(f.root(), "snapshots");
+    if (const auto record = readCaseRecord(folder)) writeCase(f, *record);
     f.flushAndClose();
   }
   bool due(const Simulation& s) override { return schedule_.due(s); }
@@ -223,7 +235,8 @@ void registerHdf5Output(Catalog& catalog) {
   catalog.kind("output", "");
   Spec s("hdf5",
          "one HDF5 file with every snapshot: particles (id, species, radius, mass, position, velocity, angular "
-         "velocity, force, torque) and their contacts, each dataset with its unit");
+         "velocity, force, torque) and their contacts, each dataset with its unit, the walls' state, the species, and the "
+         "case as given and as run (/case)");
   s.string("file", "file name inside the run folder").byDefault("particles.h5");
   declareScheduleKeys(s, "snapshots", "end_time/100");
   s.boolean("contacts", "write each snapshot's contacts (pairs, points, normals, forces, overlaps)").byDefault("true");

@@ -159,7 +159,7 @@ void registerOutputs(Catalog& catalog) {
          ".pvd time series of each");
   declareScheduleKeys(s, "snapshots", "end_time/100");
   s.boolean("particles", "write particles").byDefault("true");
-  s.boolean("walls", "write walls").byDefault("true");
+  s.boolean("walls", "write walls: the part of each inside the domain").byDefault("true");
   s.boolean("contacts", "write the contact network: a line per contact with its forces (contacts_*.vtp, contacts.pvd)")
       .byDefault("false");
   Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext& context) {

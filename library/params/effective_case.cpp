@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <string_view>
 
 namespace dpm {
 namespace {
@@ -90,17 +91,30 @@ void emit(YAML::Emitter& out, const Node& node) {
   }
 }
 
+// The header comment's wording, around the case file's path.
+constexpr std::string_view kHeaderBefore = "The effective case of this run: ";
+constexpr std::string_view kHeaderAfter =
+    " with every default written out. Relative file names are relative to that file's folder.";
+
 }  // namespace
 
 std::string effectiveCaseYaml(const Node& tree, const Spec& root, const Catalog& catalog, const std::string& casePath) {
   Node filled = tree;
   Filler(catalog).map(filled, root);
   YAML::Emitter out;
-  out << YAML::Comment("The effective case of this run: " + casePath +
-                       " with every default written out. Relative file names are relative to that file's folder.");
+  out << YAML::Comment(std::string(kHeaderBefore) + casePath + std::string(kHeaderAfter));
   out << YAML::Newline;
   emit(out, filled);
   return std::string(out.c_str()) + "\n";
+}
+
+std::string caseFileNamedIn(const std::string& effectiveYaml) {
+  const std::string prefix = "# " + std::string(kHeaderBefore);
+  const std::string firstLine = effectiveYaml.substr(0, effectiveYaml.find('\n'));
+  if (firstLine.rfind(prefix, 0) != 0 || firstLine.size() < prefix.size() + kHeaderAfter.size() ||
+      firstLine.compare(firstLine.size() - kHeaderAfter.size(), kHeaderAfter.size(), kHeaderAfter) != 0)
+    return "";
+  return firstLine.substr(prefix.size(), firstLine.size() - prefix.size() - kHeaderAfter.size());
 }
 
 }  // namespace dpm

@@ -13,4 +13,8 @@ namespace dpm {
 // files, are relative to its folder).
 std::string effectiveCaseYaml(const Node& tree, const Spec& root, const Catalog& catalog, const std::string& casePath);
 
+// The case file an effective case's header comment names (the `casePath` it was written with), or "" for
+// a text without that header: so that readers of a run folder (the 'hdf5' output) need not repeat its wording.
+std::string caseFileNamedIn(const std::string& effectiveYaml);
+
 }  // namespace dpm

@@ -1,9 +1,9 @@
-"""Units of the CSV columns that dpmapp's writers name without one (library/io/csv_outputs.cpp).
+"""Units of dpmapp's CSV columns (library/io/csv_outputs.cpp), for headers that do not give them.
 
-The headers today are bare names (`time`, `translational_energy`); these units are the ones
-docs/output-layout.md ("CSV") and docs/energy-balance.md give for them. A header of the form
-`name [unit]` overrides this table, so the reader keeps working, and gets the writer's own unit, once the
-writers put units into their headers. A column in neither has the unit None.
+dpmapp writes every header cell as `name [unit]` (docs/output-layout.md, "CSV"), and the reader takes the
+unit from there. Files from dpmapp versions whose headers were bare names (`time`, `translational_energy`),
+or written by hand, fall back on this table: the units docs/output-layout.md gives. A column in neither has
+the unit None. tests/cli/test_csv_units.py checks that the writers' units are these.
 
 Integer columns (steps, ids, counts) are read as int64, so that large ids and counts stay exact.
 """

@@ -91,7 +91,8 @@ def _read_group(group):
 
 class SnapshotFile:
     """The snapshots of one 'hdf5' output: `times` (s) and `steps`, one entry per complete snapshot;
-    `file[k]` reads snapshot k (negative k counts from the end)."""
+    `file[k]` reads snapshot k (negative k counts from the end). `case_text`, `case_format`, `case_path`
+    and `effective_case_text` (`effective_case` parsed) are the case the file records (None without one)."""
 
     def __init__(self, path):
         self.path = pathlib.Path(path)
@@ -111,6 +112,25 @@ class SnapshotFile:
             self.times = f["time"][()]
             self.steps = f["step"][()]
             self.time_unit = _text(f["time"].attrs.get("unit", ""))
+            # The case that ran (/case), copied from the run folder when the file was created; None in files
+            # without it (older ones, or runs not started by `dpmapp run`).
+            case = f.get("case")
+            attrs = case.attrs if case is not None else {}
+            self.case_text = _text(attrs["text"]) if "text" in attrs else None
+            self.case_format = _text(attrs["format"]) if "format" in attrs else None
+            self.case_path = _text(attrs["path"]) if "path" in attrs else None
+            self.effective_case_text = _text(attrs["effective"]) if "effective" in attrs else None
+
+    @property
+    def effective_case(self):
+        """The effective case stored in the file, parsed (needs pyyaml); None if the file has none."""
+        if self.effective_case_text is None:
+            return None
+        try:
+            import yaml
+        except ImportError:
+            raise ImportError("effective_case needs pyyaml: pip install pyyaml (or dpmapp[yaml])") from None
+        return yaml.safe_load(self.effective_case_text)
 
     def _open(self):
         try:

@@ -31,6 +31,12 @@ DPMAPP = pathlib.Path(sys.argv[1]).resolve()
 ROOT = pathlib.Path(sys.argv[2]).resolve()
 GRAVITY = np.array([0.0, 0.0, -9.81])
 
+
+def trace_rows(f):
+    """The particle trace's rows keyed by column name: its header cells are 'name [unit]'."""
+    for row in csv.DictReader(f):
+        yield {cell.split(" [", 1)[0]: value for cell, value in row.items()}
+
 # 72 beads on a lattice fall a few mm onto a frictional floor between frictionless side walls and come to
 # rest within about 0.15 s (the same packing as tests/integration/packing_case.hpp).
 CASE = """simulation:
@@ -138,6 +144,18 @@ class Hdf5Layout(unittest.TestCase):
         self.assertEqual(list(f["step"][:]), [2500 * k for k in range(7)])
         self.assertEqual(sorted(f["snapshots"]), [f"{k:06d}" for k in range(7)])
 
+    def test_the_case_as_given_and_the_effective_case(self):
+        """/case holds the run folder's record of the case byte for byte: the file as given, its format and
+        path, and run.yaml (docs/output-layout.md, "The case")."""
+        case = self.file["case"]
+        for name in ("text", "format", "path", "effective"):
+            self.assertIsInstance(case.attrs[name], str, f"/case {name} is a UTF-8 string")
+        self.assertEqual(case.attrs["text"], CASE)
+        self.assertEqual(case.attrs["format"], "yaml")
+        self.assertEqual(case.attrs["path"], str(self.tmp / "packing.yaml"))
+        self.assertEqual(case.attrs["effective"], (self.out / "run.yaml").read_text())
+        self.assertIn("outside_domain: stop", case.attrs["effective"], "a default the case leaves out")
+
     def test_every_snapshot_has_the_documented_datasets(self):
         for k, s in enumerate(self.snapshots):
             self.assertEqual(float(s.attrs["time"]), self.file["time"][k])
@@ -168,7 +186,7 @@ class Hdf5Layout(unittest.TestCase):
     def test_positions_match_the_trace_and_the_final_state(self):
         trace = {}
         with open(self.out / "trace.csv") as f:
-            for row in csv.DictReader(f):
+            for row in trace_rows(f):
                 trace[(int(row["step"]), int(row["id"]))] = [float(row[a]) for a in ("x", "y", "z")]
         for s in self.snapshots:
             step = int(s.attrs["step"])
@@ -191,7 +209,7 @@ class Hdf5Layout(unittest.TestCase):
                    "torque": ("tx", "ty", "tz"), "radius": ("radius",)}
         trace = {}
         with open(self.out / "trace.csv") as f:
-            for row in csv.DictReader(f):
+            for row in trace_rows(f):
                 trace[(int(row["step"]), int(row["id"]))] = {name: [float(row[c]) for c in cols]
                                                              for name, cols in columns.items()}
         glass = 1  # the index of 'glass' in the case's species list (docs/output-layout.md)

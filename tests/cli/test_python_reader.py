@@ -12,7 +12,9 @@ own (bead_trace.dat) and a 'vtk' output. The reader opens the folder, and what i
 - the energy series against the snapshots: translational energy = sum of m |v|^2 / 2 at the same steps;
 - the particle trace (another writer of the same state) against the snapshots: equal to the bit;
 - the units the documentation gives (docs/output-layout.md), for the HDF5 datasets and the CSV columns;
-- a CSV header with units ('time [s]'), as the writers will have, read from a file written here.
+- the CSV headers with their units ('time [s]'), as the writers write them, and a header written here with a
+  unit the documentation does not give (the header's own wins);
+- the case recorded in the HDF5 file (/case) against the case file and run.yaml.
 And the errors: a folder that is not a run folder, an unknown output name (the message lists the names
 there are), a foreign HDF5 file; and the ParaView script's choice of files (without ParaView).
 
@@ -127,6 +129,31 @@ class PythonReader(unittest.TestCase):
         self.assertEqual(self.opened.effective_case["outputs"][0], {"type": "hdf5", "interval": f"{INTERVAL} s",
                                                                  "file": "particles.h5", "contacts": True})
 
+    def test_snapshot_file_records_the_case(self):
+        """The HDF5 file's /case, through the reader: the case as given and its effective case, the same as the
+        run folder's files (read here without the reader)."""
+        snaps = self.opened.snapshots()
+        self.assertEqual(snaps.case_text, self.case)
+        self.assertEqual(snaps.case_format, "yaml")
+        self.assertEqual(snaps.case_path, str(self.tmp / "reader.yaml"))
+        self.assertEqual(snaps.effective_case_text, (self.folder / "run.yaml").read_text())
+        self.assertEqual(snaps.effective_case["outputs"][0]["file"], "particles.h5", "a default, written out")
+        # A file without /case (one written before it was recorded): None, not an error.
+        bare = self.tmp / "bare.h5"
+        with h5py.File(bare, "w") as f:
+            f.attrs["format"], f.attrs["layout_version"] = "dpmapp-snapshots", 1
+            f["time"], f["step"] = np.zeros(0), np.zeros(0, dtype=np.int64)
+        old = dpmapp.SnapshotFile(bare)
+        self.assertIsNone(old.case_text)
+        self.assertIsNone(old.effective_case)
+
+    def test_csv_headers_carry_their_units(self):
+        """The writers put each column's unit into its header cell ('time [s]'): the reader's units come from
+        the file, and they are the documented ones."""
+        header = (self.folder / "energy.csv").read_text().splitlines()[0]
+        self.assertEqual(header, ",".join(f"{name} [{unit}]" for name, unit in ENERGY_UNITS.items()))
+        self.assertEqual(dpmapp.read_series(self.folder / "energy.csv").units, ENERGY_UNITS)
+
     def test_outputs_are_listed_by_name(self):
         self.assertEqual(self.opened.snapshot_names, ["particles"])
         # bead_trace.dat: a name without the default's extension, found through run.yaml.
@@ -234,7 +261,7 @@ class PythonReader(unittest.TestCase):
                 self.assertEqual(trace["radius"][r], s.radius[k])
 
     def test_units_in_a_csv_header_take_precedence(self):
-        # The header the writers will have: units in brackets. A unit the documentation does not give (kJ)
+        # Units in brackets, as the writers put them. A unit the documentation does not give (kJ)
         # shows that the header's own is used; a last line without its newline (killed mid-write) is left out.
         folder = self.tmp / "units_in_header"
         folder.mkdir()
