@@ -93,7 +93,8 @@ set_tests_properties(validation_long PROPERTIES LABELS "long" TIMEOUT 3600)
 
 # Checkpoint and restart end to end: restart with a later end time, SIGKILL + resume, SIGTERM, damaged files.
 add_test(NAME restart_end_to_end
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp>
+                 ${PROJECT_SOURCE_DIR})
 set_tests_properties(restart_end_to_end PROPERTIES LABELS "cli" TIMEOUT 900)
 
 # One run per folder (the lock), the cost of a draining run, progress after a restart, batch logs.

@@ -7,7 +7,7 @@ the simulation state digest that `dpmapp inspect` prints (a hash of every byte o
 particles, contact history, walls, inserters, random stream, clock) with the uninterrupted run's, and the
 output series with the uninterrupted run's.
 
-Usage: test_restart.py <path to dpmapp> <source dir>
+Usage: test_restart.py <path to dpmapp> <source dir>   (with the project's .venv python: h5py)
 """
 import json
 import os
@@ -47,6 +47,32 @@ def digest(checkpoint):
 def pvd_entries(pvd):
     return re.findall(r'<DataSet timestep="([^"]+)"[^>]*file="([^"]+)"', pvd.read_text())
 
+
+
+def hdf5_contents(path):
+    """Every attribute ("<object>@<name>") and dataset of an HDF5 file: values as bytes with dtype and shape
+    (h5py: the test runs with the project's .venv python)."""
+    import h5py
+    import numpy as np
+
+    def value(v):
+        if isinstance(v, (str, bytes)):
+            return v
+        a = np.asarray(v)
+        return (str(a.dtype), a.shape, a.tobytes())
+
+    out = {}
+
+    def visit(name, obj):
+        for key, v in obj.attrs.items():
+            out[f"/{name}@{key}".replace("//", "/")] = value(v)
+        if isinstance(obj, h5py.Dataset):
+            out[f"/{name}"] = value(obj[()])
+
+    with h5py.File(path, "r") as f:
+        visit("", f)
+        f.visititems(visit)
+    return out
 
 class Restart(unittest.TestCase):
     @classmethod
@@ -323,6 +349,17 @@ class StepsThenResume(unittest.TestCase):
                     self.assertEqual(steps[-1][1], json.loads(b["run"][8:])["segments"][-1]["end_step"])
                     for k in range(1, len(steps)):
                         self.assertEqual(steps[k][0], steps[k - 1][1], "segments are contiguous")
+                elif name.suffix == ".h5" and started_with is not None:
+                    # The HDF5 file records the case the run started with (/case), as the folder's case.yaml
+                    # does: that differs from the straight run's, everything else is the same.
+                    a, b = hdf5_contents(mine), hdf5_contents(theirs)
+                    self.assertEqual(a.pop("/case@text"), started_with.read_text())
+                    self.assertEqual(b.pop("/case@text"), (self.straight / "case.yaml").read_text())
+                    for c in (a, b):
+                        for key in ("/case@path", "/case@effective"):
+                            c.pop(key)
+                    self.assertIn("/snapshots/000001/position", a)
+                    self.assertEqual(a, b)
                 else:
                     self.assertTrue(mine.read_bytes() == theirs.read_bytes(), f"{name} differs")
 
