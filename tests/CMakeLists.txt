@@ -93,7 +93,8 @@ set_tests_properties(validation_long PROPERTIES LABELS "long" TIMEOUT 3600)
 
 # Checkpoint and restart end to end: restart with a later end time, SIGKILL + resume, SIGTERM, damaged files.
 add_test(NAME restart_end_to_end
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:dpmapp>
+                 ${PROJECT_SOURCE_DIR})
 set_tests_properties(restart_end_to_end PROPERTIES LABELS "cli" TIMEOUT 900)
 
 # Command-line overrides (--set KEY=VALUE): free fall with an overridden gravity and end time, kept on resume.
@@ -144,6 +145,12 @@ set_tests_properties(repository_stands_alone PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME examples_short
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_examples.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(examples_short PROPERTIES LABELS "cli" TIMEOUT 300)
+
+# Every column of every CSV output has its SI unit in the header ('time [s]'), the one the docs give.
+add_test(NAME csv_units
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_csv_units.py $<TARGET_FILE:dpmapp>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(csv_units PROPERTIES LABELS "cli" TIMEOUT 120)
 
 # Every test above runs with TMPDIR=<build>/test-tmp, after test_tmp_reset and before test_tmp_clean: ctest
 # adds both to any selection of tests and starts the cleanup only once all of them are done, also under -j.
