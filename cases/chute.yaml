@@ -9,14 +9,17 @@
 # Physics: between the angle at which such a layer stops and the one at which it accelerates without bound,
 # a layer on a rough base reaches a steady flow with Bagnold's velocity profile u(z) ~ H^(3/2) - (H - z)^(3/2)
 # (Silbert et al. 2001, Phys. Rev. E 64, 051302; Pouliquen 1999). Hertz + Mindlin, friction 0.5, restitution
-# 0.6. E is softened to 1 MPa, ten times softer than the other examples: the pressure at the base, 270 Pa,
+# 0.6. Measured on this base (0.6 s runs): at 24 and at 27 degrees the layer comes to rest (kinetic energy
+# ~1e-10 J); at 30 it flows, still speeding up at 0.3 s (translational energy 4e-4 J, a mean speed of
+# ~0.2 m/s). The steady range of this base lies near 28-30 degrees. E is softened to 1 MPa, ten times softer than the other examples: the pressure at the base, 270 Pa,
 # gives overlaps (rho g H / E)^(2/3) ~ 0.4% of d, and the angle of repose and the hopper's rate are the same
 # at 1 MPa as at 10 MPa (docs/stiffness-guide.md): 2.5 times fewer steps buy a longer flow.
 #
-# Size and cost: 1,400 beads on 81 base beads, 0.3 s, ~30,000 steps: COST on one core here. 0.3 s is the start
+# Size and cost: 1,400 beads on 81 base beads, 0.3 s, ~30,000 steps: 17 s on one core here (2.7 million
+# particle-steps/s). 0.3 s is the start
 # of the flow: the layer settles and starts to move (energy.csv: translational_energy). A steady state needs
 # several seconds and, for a clean Bagnold profile, a wider and longer cell (e.g. 40 d x 20 d x 20 d, ~14,000
-# beads, 10 s): 10 times the beads and 33 times the steps, ~FULL here. To carry this run on: a copy with a later
+# beads, 10 s): 10 times the beads and 33 times the steps, ~1.6 hours here. To carry this run on: a copy with a later
 # end_time, run with `dpmapp run longer.yaml --restart <run>/checkpoints/<checkpoint>`, or
 # `dpmapp run cases/chute.yaml --set simulation.end_time=3s`.
 simulation:

@@ -28,7 +28,7 @@ class Filler {
       if (node.find(p.name)) continue;
       if (p.defaultText) {
         node.entries.push_back({p.name, node.where, Node::makeScalar(*p.defaultText, node.where)});
-      } else if (p.type == ParamType::Section && !p.required) {
+      } else if (p.type == ParamType::Section && !p.required && p.section->completeByDefault()) {
         Node section = emptyMap(node.where);
         map(section, *p.section);
         node.entries.push_back({p.name, node.where, std::move(section)});

@@ -47,6 +47,12 @@ std::string ParamSpec::typeName() const {
   return "?";
 }
 
+bool Spec::completeByDefault() const {
+  for (const auto& p : params_)
+    if (p.required && !p.defaultText) return false;
+  return true;
+}
+
 const ParamSpec* Spec::find(const std::string& key) const {
   for (const auto& p : params_)
     if (p.name == key) return &p;

@@ -99,6 +99,9 @@ class Spec {
   const std::string& doc() const { return doc_; }
   const std::deque<ParamSpec>& params() const { return params_; }
   const ParamSpec* find(const std::string& key) const;
+  // Whether a section of this spec, left out, is all defaults (no key it needs lacks one). An optional section
+  // that is not (a measurement's box) is then absent, not empty.
+  bool completeByDefault() const;
   std::vector<std::string> keys() const;
 
   ParamSpec& real(std::string name, Dimension d, std::string doc);

@@ -54,7 +54,7 @@ class Validator {
         value(Node::makeScalar(*p.defaultText, node.where), p, context, out);
       } else if (p.type == ParamType::SectionList || p.type == ParamType::ComponentList) {
         out.set(p.name, ParamsList{}, node.where);
-      } else if (p.type == ParamType::Section && !p.required) {
+      } else if (p.type == ParamType::Section && !p.required && p.section->completeByDefault()) {
         Node empty;  // an optional section left out: all its defaults
         empty.kind = Node::Kind::Map;
         empty.where = node.where;

@@ -46,6 +46,16 @@ def expected_particles(case):
             total += block["count"]
         elif block["type"] == "particle":
             total += 1
+        elif block["type"] == "rough_base" and block.get("arrangement", "random") == "random":
+            # Random sequential placement: coverage x area / (pi r^2) particles (rough_base.cpp), for a
+            # constant radius on a plane normal to an axis, whose bed lies inside the domain over its whole
+            # cross-section (the area is then the domain's, measured from draws that all fall inside).
+            normal = block["surface"]["normal"]
+            axis = [abs(c) for c in normal].index(1)
+            lo, hi = case["simulation"]["domain"]["min"], case["simulation"]["domain"]["max"]
+            area = math.prod(length(hi[a]) - length(lo[a]) for a in range(3) if a != axis)
+            r = length(block["radius"])
+            total += round(block.get("coverage", 0.5) * area / (math.pi * r * r))
         else:
             raise SystemExit(f"test_examples.py: no expected count for insertion '{block['type']}'")
     return total
