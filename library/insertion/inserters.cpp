@@ -11,9 +11,12 @@
 #include "core/text.hpp"
 #include "engine/build_context.hpp"
 #include "insertion/inserter.hpp"
+#include "insertion/centre_sampler.hpp"
+#include "insertion/mixture.hpp"
 #include "insertion/size_distribution.hpp"
 #include "io/binary_stream.hpp"
-#include "params/common_specs.hpp"
+#include "regions/region.hpp"
+#include "regions/region_key.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
@@ -23,12 +26,7 @@ namespace {
 constexpr double kMostAttempts = 1e6;
 
 void commonKeys(Spec& s) {
-  s.references("species", "species", "material(s) of the inserted particles; several make a mixture");
-  s.reals("fractions", Dimension::none(), "number fraction of each species (default: equal)")
-      .optional()
-      .in(Range::nonNegative());
-  s.component("radius", "size_distribution", "particle radius (a number, or a size distribution)")
-      .shorthand("constant", "value");
+  Mixture::declare(s);
   s.vector("velocity", Dimension::Velocity(), "initial velocity of every particle").byDefault("0 0 0");
   s.real("random_velocity", Dimension::Velocity(),
          "adds to each velocity component a uniform random value in [-a, a] (before the run: then removes the mean)")
@@ -36,38 +34,15 @@ void commonKeys(Spec& s) {
       .in(Range::nonNegative());
 }
 
-// What every multi-particle inserter shares: species mixture, size distribution, velocities.
+// What every multi-particle inserter shares: species mixture, size distributions, velocities.
 struct Common {
-  std::vector<int> species;
-  std::vector<double> densities;  // of each species above
-  mutable std::discrete_distribution<int> speciesPick;  // drawing changes its state, not the mixture
-  std::unique_ptr<SizeDistribution> radius;
+  Mixture mixture;
   Vec3 velocity;
   double randomVelocity;
   SourceLocation where;
 
   Common(const Params& p, BuildContext& context)
-      : radius(Factory<SizeDistribution>::make(p.section("radius"), context)), velocity(p.vector("velocity")),
-        randomVelocity(p.real("random_velocity")), where(p.where) {
-    for (const auto& name : p.strings("species")) {
-      species.push_back(context.species.index(name));
-      densities.push_back(context.species[species.back()].density);
-    }
-    std::vector<double> fractions(species.size(), 1.0);
-    if (p.has("fractions")) {
-      fractions = p.reals("fractions");
-      if (fractions.size() != species.size())
-        throw CaseError(p.whereOf("fractions"), "'fractions' must have one entry per species (" +
-                                                    std::to_string(species.size()) + ")");
-    }
-    speciesPick = std::discrete_distribution<int>(fractions.begin(), fractions.end());
-  }
-
-  // Which of the species (an index into `species` and `densities`). One species draws no random number,
-  // so that a single-species scene does not depend on this.
-  std::size_t pick(std::mt19937_64& rng) const {
-    return species.size() == 1 ? 0 : static_cast<std::size_t>(speciesPick(rng));
-  }
+      : mixture(p, context), velocity(p.vector("velocity")), randomVelocity(p.real("random_velocity")), where(p.where) {}
 
   Vec3 randomPart(std::mt19937_64& rng) const {
     if (randomVelocity <= 0) return Vec3::Zero();
@@ -152,17 +127,6 @@ class PlacedParticles {
   std::unordered_map<long long, std::vector<std::size_t>> grid_;
 };
 
-// A uniformly random centre for a sphere of radius r inside the region (wholly, except across periodic faces).
-Vec3 randomCentre(const Box& region, double r, const Topology& topology, std::mt19937_64& rng) {
-  Vec3 x;
-  for (int a = 0; a < 3; ++a) {
-    const bool periodic = topology.periodic[static_cast<std::size_t>(a)];
-    const double lo = region.min[a] + (periodic ? 0 : r), hi = region.max[a] - (periodic ? 0 : r);
-    x[a] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(rng) : 0.5 * (lo + hi);
-  }
-  return x;
-}
-
 // Particles start inside the domain (it bounds the neighbour search and, across periodic axes, is the period).
 // A relative tolerance lets a region equal to the domain pass despite round-off in unit conversion.
 bool insideDomain(const Vec3& x, const Box& domain) {
@@ -176,13 +140,17 @@ std::string describePoint(const Vec3& x) {
 
 std::string describeBox(const Box& b) { return describePoint(b.min) + " to " + describePoint(b.max) + " m"; }
 
-Box requireRegionInDomain(const Params& p, const BuildContext& context) {
-  const Box region = readBox(p, "region");
-  if (!insideDomain(region.min, context.domain) || !insideDomain(region.max, context.domain))
-    throw CaseError(p.whereOf("region"), "the region " + describeBox(region) + " reaches outside the domain " +
+// The insertion region, whose bounds must lie inside the domain.
+std::unique_ptr<Region> requireRegionInDomain(const Params& p, BuildContext& context) {
+  auto region = makeRegion(p.section("region"), context);
+  const Box bounds = region->bounds();
+  if (!insideDomain(bounds.min, context.domain) || !insideDomain(bounds.max, context.domain))
+    throw CaseError(p.whereOf("region"), std::string(region->asBox() ? "the region " : "the region's bounding box ") +
+                                             describeBox(bounds) + " reaches outside the domain " +
                                              describeBox(context.domain) +
                                              ": particles must start inside the domain; shrink the region or enlarge "
-                                             "'simulation.domain'");
+                                             "'simulation.domain'" +
+                                             (region->asBox() ? "" : " (or intersect the region with a box inside it)"));
   return region;
 }
 
@@ -212,15 +180,17 @@ class SingleParticle final : public Inserter {
 class LatticeInserter final : public Inserter {
  public:
   LatticeInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(requireRegionInDomain(p, context)), spacing_(p.real("spacing")),
-        fcc_(p.string("arrangement") == "fcc"), spacingWhere_(p.whereOf("spacing")) {
-    if (spacing_ < 2 * common_.radius->largest())
+      : common_(p, context), region_(requireRegionInDomain(p, context)), box_(region_->asBox()),
+        bounds_(region_->bounds()), spacing_(p.real("spacing")), fcc_(p.string("arrangement") == "fcc"),
+        spacingWhere_(p.whereOf("spacing")) {
+    if (spacing_ < 2 * common_.mixture.largestRadius())
       throw CaseError(p.whereOf("spacing"), "lattice spacing " + formatNumber(spacing_) +
                                                 " m is smaller than the largest particle diameter " +
-                                                formatNumber(2 * common_.radius->largest()) + " m: the particles would overlap");
+                                                formatNumber(2 * common_.mixture.largestRadius()) + " m: the particles would overlap");
   }
 
   // Counted in floating point: a spacing far too fine for the region must give a huge number, not an overflow.
+  // For a region other than a box, the sites of its bounds: an estimate from above.
   PlannedParticles planned() const override {
     double sites = static_cast<double>(basis().size());
     for (int a = 0; a < 3; ++a) sites *= cellsAlong(a);
@@ -236,13 +206,16 @@ class LatticeInserter final : public Inserter {
       for (long long j = 0; j < count(1); ++j)
         for (long long i = 0; i < count(0); ++i)
           for (const auto& b : sites) {
-            const Vec3 x = region_.min + cell() * (Vec3(double(i), double(j), double(k)) + b);
-            const std::size_t k = common_.pick(context.rng);
-            particles.addOwned(x, Vec3::Zero(), common_.radius->sample(context.rng), common_.densities[k],
-                               common_.species[k]);
+            const Vec3 x = bounds_.min + cell() * (Vec3(double(i), double(j), double(k)) + b);
+            if (!box_ && !hasRoom(x)) continue;
+            const auto drawn = common_.mixture.draw(context.rng, Mixture::Order::SpeciesFirst);
+            particles.addOwned(x, Vec3::Zero(), drawn.radius, common_.mixture.density(drawn.kind),
+                               common_.mixture.species(drawn.kind));
           }
     if (particles.owned() == first)
-      throw CaseError(common_.where, "the lattice region is smaller than one lattice cell: no particle was inserted");
+      throw CaseError(common_.where, box_ ? "the lattice region is smaller than one lattice cell: no particle was inserted"
+                                          : "no lattice site of the region has room for a whole particle of the largest "
+                                            "radius: no particle was inserted");
     common_.assignVelocities(particles, first, context.rng);
   }
 
@@ -253,10 +226,15 @@ class LatticeInserter final : public Inserter {
     if (fcc_) return {Vec3(0.25, 0.25, 0.25), Vec3(0.75, 0.75, 0.25), Vec3(0.75, 0.25, 0.75), Vec3(0.25, 0.75, 0.75)};
     return {Vec3(0.5, 0.5, 0.5)};
   }
-  double cellsAlong(int axis) const { return std::floor(region_.size()[axis] / cell() + 1e-9); }
+  double cellsAlong(int axis) const { return std::floor(bounds_.size()[axis] / cell() + 1e-9); }
+  // In a region other than a box, a site of its bounds' lattice is kept when a particle of the largest radius
+  // there would lie wholly inside: which sites are filled does not depend on the radii drawn.
+  bool hasRoom(const Vec3& x) const { return region_->signedDistance(x) <= -common_.mixture.largestRadius(); }
 
   Common common_;
-  Box region_;
+  std::unique_ptr<Region> region_;
+  std::optional<Box> box_;  // the region, when it is a box: every site is kept, as before regions
+  Box bounds_;
   double spacing_;
   bool fcc_;
   SourceLocation spacingWhere_;
@@ -265,13 +243,14 @@ class LatticeInserter final : public Inserter {
 class RandomBoxInserter final : public Inserter {
  public:
   RandomBoxInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(requireRegionInDomain(p, context)), count_(p.integer("count")),
+      : common_(p, context), region_(requireRegionInDomain(p, context)),
+        centres_(*region_, context.topology, common_.mixture.largestRadius()), count_(p.integer("count")),
         attempts_(p.integer("max_attempts")), countWhere_(p.whereOf("count")) {
     // Random placement without overlap jams long before the densest packings: refuse up front what cannot
     // fit rather than trying count x max_attempts times. The smallest radius bounds the solid volume from below.
-    const double smallest = common_.radius->smallest();
+    const double smallest = common_.mixture.smallestRadius();
     const double solid = static_cast<double>(count_) * 4.0 / 3.0 * std::numbers::pi * smallest * smallest * smallest;
-    const double volume = region_.size().prod();
+    const double volume = region_->volume().value;
     if (solid > kRandomCloseFraction * volume)
       throw CaseError(countWhere_, formatNumber(static_cast<double>(count_)) + " particles of radius at least " +
                                        formatNumber(smallest) + " m fill " + formatNumber(100 * solid / volume) +
@@ -283,15 +262,14 @@ class RandomBoxInserter final : public Inserter {
 
   void insert(ParticleStore& particles, BuildContext& context) override {
     const std::size_t first = particles.owned();
-    PlacedParticles placed(particles, common_.radius->largest(), context.topology, context.domain);
+    PlacedParticles placed(particles, common_.mixture.largestRadius(), context.topology, context.domain);
     for (long long n = 0; n < count_; ++n) {
-      const double r = common_.radius->sample(context.rng);
-      const std::size_t kind = common_.pick(context.rng);
+      const auto [kind, r] = common_.mixture.draw(context.rng, Mixture::Order::RadiusFirst);
       bool done = false;
       for (long long attempt = 0; attempt < attempts_ && !done; ++attempt) {
-        const Vec3 x = randomCentre(region_, r, context.topology, context.rng);
-        if (!placed.isFree(x, r)) continue;
-        placed.add(particles.addOwned(x, Vec3::Zero(), r, common_.densities[kind], common_.species[kind]));
+        const auto x = centres_.draw(r, context.rng);
+        if (!x || !placed.isFree(*x, r)) continue;
+        placed.add(particles.addOwned(*x, Vec3::Zero(), r, common_.mixture.density(kind), common_.mixture.species(kind)));
         done = true;
       }
       if (!done)
@@ -304,7 +282,8 @@ class RandomBoxInserter final : public Inserter {
 
  private:
   Common common_;
-  Box region_;
+  std::unique_ptr<Region> region_;
+  CentreSampler centres_;
   long long count_, attempts_;
   SourceLocation countWhere_;
 };
@@ -315,7 +294,8 @@ class RandomBoxInserter final : public Inserter {
 class RateBoxInserter final : public Inserter {
  public:
   RateBoxInserter(const Params& p, BuildContext& context)
-      : common_(p, context), region_(requireRegionInDomain(p, context)), massRate_(p.has("mass_rate")),
+      : common_(p, context), region_(requireRegionInDomain(p, context)),
+        centres_(*region_, context.topology, common_.mixture.largestRadius()), massRate_(p.has("mass_rate")),
         rate_(massRate_ ? p.function("mass_rate") : p.function("rate")), start_(p.real("start")),
         stop_(p.has("stop") ? p.real("stop") : context.endTime), attempts_(p.integer("max_attempts")),
         topology_(context.topology), domain_(context.domain), endTime_(context.endTime),
@@ -334,8 +314,8 @@ class RateBoxInserter final : public Inserter {
       std::mt19937_64 rng(1);
       double mass = 0;
       for (int k = 0; k < kSamples; ++k) {
-        const double r = common_.radius->sample(rng);
-        mass += common_.densities[common_.pick(rng)] * 4.0 / 3.0 * std::numbers::pi * r * r * r / kSamples;
+        const auto [kind, r] = common_.mixture.draw(rng, Mixture::Order::RadiusFirst);
+        mass += common_.mixture.density(kind) * 4.0 / 3.0 * std::numbers::pi * r * r * r / kSamples;
       }
       total /= mass;
     }
@@ -345,9 +325,9 @@ class RateBoxInserter final : public Inserter {
 
   void insert(ParticleStore&, BuildContext&) override {}
   bool actsDuringRun() const override { return true; }
-  double largestRadius() const override { return common_.radius->largest(); }
-  double smallestRadius() const override { return common_.radius->smallest(); }
-  std::vector<int> runTimeSpecies() const override { return common_.species; }
+  double largestRadius() const override { return common_.mixture.largestRadius(); }
+  double smallestRadius() const override { return common_.mixture.smallestRadius(); }
+  std::vector<int> runTimeSpecies() const override { return common_.mixture.allSpecies(); }
 
   std::size_t duringRun(ParticleStore& particles, double t, double dt, std::mt19937_64& rng) override {
     if (t + dt <= start_ || t >= stop_) return 0;
@@ -358,16 +338,17 @@ class RateBoxInserter final : public Inserter {
     FreeSpotSearch search{particles, std::nullopt, 0};
     for (;;) {
       if (nextRadius_ < 0) {
-        nextRadius_ = common_.radius->sample(rng);
-        nextKind_ = common_.pick(rng);
+        const auto drawn = common_.mixture.draw(rng, Mixture::Order::RadiusFirst);
+        nextRadius_ = drawn.radius;
+        nextKind_ = drawn.kind;
       }
-      const double density = common_.densities[nextKind_];
+      const double density = common_.mixture.density(nextKind_);
       const double need = massRate_ ? density * 4.0 / 3.0 * std::numbers::pi * std::pow(nextRadius_, 3) : 1.0;
       if (owed_ < need) break;
       Vec3 x;
       if (!findFreeSpot(search, nextRadius_, rng, x)) break;  // full for now
       const std::size_t i = particles.addOwned(x, common_.velocity + common_.randomPart(rng), nextRadius_, density,
-                                               common_.species[nextKind_]);
+                                               common_.mixture.species(nextKind_));
       if (search.grid) search.grid->add(i);
       owed_ -= need;
       nextRadius_ = -1;
@@ -384,7 +365,7 @@ class RateBoxInserter final : public Inserter {
   void restoreState(BinaryReader& in) override {
     owed_ = in.get<double>();
     nextRadius_ = in.get<double>();
-    nextKind_ = in.getCount(common_.species.size() - 1, "species in the next particle's index");
+    nextKind_ = in.getCount(common_.mixture.kinds() - 1, "species in the next particle's index");
     if (!std::isfinite(owed_) || !std::isfinite(nextRadius_)) in.fail("the rate inserter's state is not finite");
   }
 
@@ -401,7 +382,7 @@ class RateBoxInserter final : public Inserter {
   };
   bool isFree(FreeSpotSearch& search, const Vec3& x, double r) const {
     if (!search.grid && ++search.trials > kBruteForceTrials)
-      search.grid.emplace(search.particles, common_.radius->largest(), topology_, domain_);
+      search.grid.emplace(search.particles, common_.mixture.largestRadius(), topology_, domain_);
     if (search.grid) return search.grid->isFree(x, r);
     const ParticleStore& p = search.particles;
     for (std::size_t q = 0; q < p.owned(); ++q)
@@ -410,25 +391,29 @@ class RateBoxInserter final : public Inserter {
   }
   bool findFreeSpot(FreeSpotSearch& search, double r, std::mt19937_64& rng, Vec3& x) const {
     for (long long attempt = 0; attempt < attempts_; ++attempt) {
-      x = randomCentre(region_, r, topology_, rng);
-      if (isFree(search, x, r)) return true;
+      const auto trial = centres_.draw(r, rng);
+      if (!trial || !isFree(search, *trial, r)) continue;
+      x = *trial;
+      return true;
     }
     return false;
   }
   // Random close packing of the smallest particles in the region: more can never be placed at once.
   double regionCapacity() const {
-    return kRandomCloseFraction * region_.size().prod() / (4.0 / 3.0 * std::numbers::pi * std::pow(common_.radius->smallest(), 3));
+    return kRandomCloseFraction * region_->volume().value /
+           (4.0 / 3.0 * std::numbers::pi * std::pow(common_.mixture.smallestRadius(), 3));
   }
   // The most the inserter may owe: the region's capacity and one, in particles, or in kg for a mass rate (with
   // the heaviest particle).
   double mostOwed() const {
     if (!massRate_) return regionCapacity() + 1;
-    const double heaviest = *std::max_element(common_.densities.begin(), common_.densities.end());
-    return (regionCapacity() + 1) * heaviest * 4.0 / 3.0 * std::numbers::pi * std::pow(common_.radius->largest(), 3);
+    const double heaviest = common_.mixture.largestDensity();
+    return (regionCapacity() + 1) * heaviest * 4.0 / 3.0 * std::numbers::pi * std::pow(common_.mixture.largestRadius(), 3);
   }
 
   Common common_;
-  Box region_;
+  std::unique_ptr<Region> region_;
+  CentreSampler centres_;
   bool massRate_;
   TimeFunction rate_;
   double start_, stop_;
@@ -461,7 +446,9 @@ void registerInserters(Catalog& catalog) {
   {
     Spec s("lattice", "particles on a simple cubic or FCC lattice filling a box");
     commonKeys(s);
-    s.section("region", boxSpec(), "the box to fill");
+    regionKey(s, "region",
+              "the region to fill: a box, or any region (then the sites of its bounding box where a particle of "
+              "the largest radius lies wholly inside)");
     s.real("spacing", Dimension::Length(), "nearest-neighbour distance of lattice sites").in(Range::positive());
     s.choice("arrangement", {"simple_cubic", "fcc"}, "lattice type").byDefault("simple_cubic");
     Factory<Inserter>::add(catalog, "insertion", std::move(s), [](const Params& p, BuildContext& c) {
@@ -471,7 +458,7 @@ void registerInserters(Catalog& catalog) {
   {
     Spec s("random_box", "a number of particles at random positions in a box, without overlap");
     commonKeys(s);
-    s.section("region", boxSpec(), "the box the particles are placed in (entirely, except across periodic faces)");
+    regionKey(s, "region", "where the particles are placed, wholly inside (a box: except across periodic faces)");
     s.integer("count", "number of particles").in(Range::atLeast(1));
     s.integer("max_attempts", "random trials per particle before giving up").byDefault("1000").in(Range::closed(1, kMostAttempts));
     Factory<Inserter>::add(catalog, "insertion", std::move(s), [](const Params& p, BuildContext& c) {
@@ -481,7 +468,7 @@ void registerInserters(Catalog& catalog) {
   {
     Spec s("rate_box", "particles inserted during the run at random free positions in a box, at a rate");
     commonKeys(s);
-    s.section("region", boxSpec(), "the box the particles appear in");
+    regionKey(s, "region", "where the particles appear, wholly inside (a box: except across periodic faces)");
     s.function("rate", Dimension::Rate(), "particles per second (or give 'mass_rate')").optional().in(Range::nonNegative());
     s.function("mass_rate", Dimension::Mass() * Dimension::Time().pow(-1), "kilograms per second (instead of 'rate')")
         .optional()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/diagnostics.hpp"
 #include "registry/factory.hpp"
@@ -15,6 +16,7 @@ class Constant final : public SizeDistribution {
   double sample(std::mt19937_64&) const override { return r_; }
   double largest() const override { return r_; }
   double smallest() const override { return r_; }
+  double meanRadiusCubed() const override { return r_ * r_ * r_; }
 
  private:
   double r_;
@@ -26,6 +28,8 @@ class Uniform final : public SizeDistribution {
   double sample(std::mt19937_64& rng) const override { return std::uniform_real_distribution<double>(lo_, hi_)(rng); }
   double largest() const override { return hi_; }
   double smallest() const override { return lo_; }
+  // The mean of r^3 over [lo, hi]: (hi^4 - lo^4) / (4 (hi - lo)), written so that lo = hi needs no division.
+  double meanRadiusCubed() const override { return (lo_ + hi_) * (lo_ * lo_ + hi_ * hi_) / 4; }
 
  private:
   double lo_, hi_;
@@ -45,6 +49,19 @@ class Normal final : public SizeDistribution {
   }
   double largest() const override { return hi_; }
   double smallest() const override { return lo_; }
+  // The third moment of the normal truncated to [lo, hi], from the moments m_k of the standard normal
+  // truncated to [a, b]: m_k = (k - 1) m_(k-2) + (a^(k-1) phi(a) - b^(k-1) phi(b)) / P.
+  double meanRadiusCubed() const override {
+    const double a = (lo_ - mean_) / sd_, b = (hi_ - mean_) / sd_;
+    const auto phi = [](double z) { return std::exp(-0.5 * z * z) / std::sqrt(2 * std::numbers::pi); };
+    const auto Phi = [](double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); };
+    const double P = Phi(b) - Phi(a);
+    const double m1 = (phi(a) - phi(b)) / P;
+    const double m2 = 1 + (a * phi(a) - b * phi(b)) / P;
+    const double m3 = 2 * m1 + (a * a * phi(a) - b * b * phi(b)) / P;
+    const double mu = mean_, s = sd_;
+    return mu * mu * mu + 3 * mu * mu * s * m1 + 3 * mu * s * s * m2 + s * s * s * m3;
+  }
 
  private:
   double mean_, sd_, lo_, hi_;
@@ -63,6 +80,13 @@ class LogNormal final : public SizeDistribution {
   }
   double largest() const override { return std::exp(mu_ + 3 * sigma_); }
   double smallest() const override { return std::exp(mu_ - 3 * sigma_); }
+  // E[exp(3 Z)] for Z normal (mu, sigma) truncated to mu +- 3 sigma: the untruncated exp(3 mu + 9 sigma^2 / 2)
+  // times the share of the shifted normal (mean 3 sigma^2 further) inside the cut over that of Z.
+  double meanRadiusCubed() const override {
+    const auto Phi = [](double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); };
+    const double inside = Phi(3.0) - Phi(-3.0);
+    return std::exp(3 * mu_ + 4.5 * sigma_ * sigma_) * (Phi(3 - 3 * sigma_) - Phi(-3 - 3 * sigma_)) / inside;
+  }
 
  private:
   double mu_, sigma_;
@@ -72,7 +96,14 @@ class LogNormal final : public SizeDistribution {
 class Discrete final : public SizeDistribution {
  public:
   Discrete(std::vector<double> radii, const std::vector<double>& weights)
-      : radii_(std::move(radii)), pick_(weights.begin(), weights.end()) {}
+      : radii_(std::move(radii)), pick_(weights.begin(), weights.end()) {
+    double total = 0;
+    for (std::size_t k = 0; k < radii_.size(); ++k) {
+      meanCubed_ += weights[k] * radii_[k] * radii_[k] * radii_[k];
+      total += weights[k];
+    }
+    meanCubed_ /= total;
+  }
   double sample(std::mt19937_64& rng) const override {
     if (radii_.size() == 1) return radii_[0];
     auto pick = pick_;  // std::discrete_distribution::operator() is not const
@@ -80,10 +111,12 @@ class Discrete final : public SizeDistribution {
   }
   double largest() const override { return *std::max_element(radii_.begin(), radii_.end()); }
   double smallest() const override { return *std::min_element(radii_.begin(), radii_.end()); }
+  double meanRadiusCubed() const override { return meanCubed_; }
 
  private:
   std::vector<double> radii_;
   std::discrete_distribution<int> pick_;
+  double meanCubed_ = 0;
 };
 
 }  // namespace

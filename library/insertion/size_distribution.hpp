@@ -13,6 +13,8 @@ class SizeDistribution {
   virtual double sample(std::mt19937_64& rng) const = 0;
   virtual double largest() const = 0;
   virtual double smallest() const = 0;
+  // E[r^3]: the mean particle volume over 4 pi / 3, which turns volume fractions of a mixture into number ones.
+  virtual double meanRadiusCubed() const = 0;
 };
 
 void registerSizeDistributions(Catalog& catalog);

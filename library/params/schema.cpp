@@ -141,7 +141,7 @@ class SchemaWriter {
 
   // `radius: 1 mm` for {type: constant, value: 1 mm}: the plain form takes what the shorthand key takes.
   const ParamSpec* shorthandKey(const ParamSpec& p) const {
-    if (p.type != ParamType::Component || p.shorthandType.empty()) return nullptr;
+    if ((p.type != ParamType::Component && p.type != ParamType::ComponentList) || p.shorthandType.empty()) return nullptr;
     const Spec* type = catalog_.findType(p.kind, p.shorthandType);
     return type ? type->find(p.shorthandKey) : nullptr;
   }
@@ -152,6 +152,16 @@ class SchemaWriter {
     json s = valueSchema(*key);
     for (const char* annotation : {"description", "markdownDescription", "default"}) s.erase(annotation);
     return s;
+  }
+
+  // A map without 'type' is of the default type: if/then/else rather than anyOf, so that a validator reports
+  // an error inside the one form meant, at its own key.
+  json omittedTypeSchema(const ParamSpec& p, const json& typed) {
+    const Spec* type = catalog_.findType(p.kind, p.typeWhenOmitted);
+    if (!type) return typed;
+    return {{"if", {{"type", "object"}, {"not", {{"required", {"type"}}}}}},
+            {"then", specSchema(*type, false)},
+            {"else", typed}};
   }
 
   json valueSchema(const ParamSpec& p) {
@@ -195,10 +205,14 @@ class SchemaWriter {
       case ParamType::Component:
         s = {{"$ref", "#/$defs/" + p.kind}};
         if (!p.shorthandType.empty()) s = {{"anyOf", {shorthandSchema(p), s}}};
+        if (!p.typeWhenOmitted.empty()) s = omittedTypeSchema(p, s);
         break;
-      case ParamType::ComponentList:
-        s = {{"type", {"array", "null"}}, {"items", {{"$ref", "#/$defs/" + p.kind}}}};
+      case ParamType::ComponentList: {
+        json item = {{"$ref", "#/$defs/" + p.kind}};
+        if (!p.shorthandType.empty()) item = {{"anyOf", {shorthandSchema(p), item}}};
+        s = {{"type", {"array", "null"}}, {"items", item}};
         break;
+      }
     }
     // A component with a shorthand describes the unit of its plain form (`radius: 1 mm`).
     ParamSpec described = p;

@@ -41,7 +41,8 @@ std::string ParamSpec::typeName() const {
     case ParamType::ReferenceList: return "list of " + nameSpace + " names";
     case ParamType::Section: return "map (" + section->name() + ")";
     case ParamType::SectionList: return "list of maps (" + section->name() + ")";
-    case ParamType::Component: return kind + " (map with 'type')";
+    case ParamType::Component:
+      return kind + " (map with 'type'" + (typeWhenOmitted.empty() ? "" : "; without it a " + typeWhenOmitted) + ")";
     case ParamType::ComponentList: return "list of " + kind + " (maps with 'type')";
   }
   return "?";

@@ -62,6 +62,9 @@ struct ParamSpec {
   std::string kind;                         // for Component / ComponentList
   // For Component: a bare scalar means {type: shorthandType, shorthandKey: scalar}.
   std::string shorthandType, shorthandKey;
+  // For Component: a map without 'type' is of this type (`region: {min, max}` is a box, as it was before
+  // regions had types).
+  std::string typeWhenOmitted;
 
   // Builder-style refinements, used right after declaring the parameter.
   ParamSpec& byDefault(std::string text) {
@@ -84,6 +87,10 @@ struct ParamSpec {
   ParamSpec& shorthand(std::string type, std::string key) {
     shorthandType = std::move(type);
     shorthandKey = std::move(key);
+    return *this;
+  }
+  ParamSpec& omittedTypeIs(std::string type) {
+    typeWhenOmitted = std::move(type);
     return *this;
   }
 

@@ -88,6 +88,14 @@ class Validator {
     }
     const Node* typeNode = node.find("type");
     const auto typeNames = kind ? kind->typeNames() : std::vector<std::string>{};
+    if (!typeNode && !p.typeWhenOmitted.empty()) {
+      if (const Spec* spec = catalog_.findType(p.kind, p.typeWhenOmitted)) {
+        // Messages read as they did when such a key was a plain section ("unknown key 'mx' in 'region' of ...").
+        Params out = map(node, *spec, "'" + p.name + "'" + (context == "the case" ? "" : " of " + context), true);
+        out.type = spec->name();
+        return out;
+      }
+    }
     if (!typeNode) {
       diag_.error(node.where, "missing key 'type' for a " + p.kind + " in " + context + "; valid " + p.kind +
                                   " types: " + quotedList(typeNames));

@@ -5,6 +5,7 @@
 #include "insertion/inserter.hpp"
 #include "insertion/size_distribution.hpp"
 #include "io/output.hpp"
+#include "regions/region.hpp"
 #include "registry/catalog.hpp"
 #include "stages/stage.hpp"
 #include "walls/wall.hpp"
@@ -16,6 +17,7 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerTangentialSlots(catalog);
   registerResistanceSlots(catalog);
   registerWalls(catalog);
+  registerRegions(catalog);
   registerBoundaries(catalog);
   registerSizeDistributions(catalog);
   registerInserters(catalog);
