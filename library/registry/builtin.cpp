@@ -8,6 +8,7 @@
 #include "io/output.hpp"
 #include "motion/held_motion.hpp"
 #include "protocol/protocol.hpp"
+#include "regions/region.hpp"
 #include "registry/catalog.hpp"
 #include "stages/stage.hpp"
 #include "walls/wall.hpp"
@@ -19,6 +20,7 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerTangentialSlots(catalog);
   registerResistanceSlots(catalog);
   registerWalls(catalog);
+  registerRegions(catalog);
   registerBoundaries(catalog);
   registerSizeDistributions(catalog);
   registerInserters(catalog);
