@@ -25,6 +25,8 @@ class BuildContext {
   const std::filesystem::path caseFolder;  // files named in the case (meshes) are relative to it
   Topology topology;  // set by the boundaries before anything is inserted
   std::size_t wallCount = 0;  // set once the walls are built (for components that name a wall by index)
+  // The case's measurements (name, SI unit), set once they are built, for the measurement_series output.
+  std::vector<std::pair<std::string, std::string>> measurementColumns;
 };
 
 }  // namespace dpm

@@ -164,8 +164,8 @@ class EnergyBalanceSeries final : public CsvOutput {
     std::vector<CsvColumn> c = {{"step", "1"}, {"time", "s"}};
     for (const char* energy : {"kinetic", "potential", "stored_normal", "stored_adhesion", "stored_tangential",
                                "stored_rolling", "stored_torsion", "dissipated_normal", "dissipated_tangential",
-                               "dissipated_rolling", "dissipated_torsion", "work_by_walls", "inserted", "removed",
-                               "periodic_wrapping", "at_start", "balance_error"})
+                               "dissipated_rolling", "dissipated_torsion", "work_by_walls", "work_by_held_particles",
+                               "inserted", "removed", "periodic_wrapping", "gravity_switch", "at_start", "balance_error"})
       c.push_back({energy, "J"});
     return c;
   }
@@ -175,10 +175,31 @@ class EnergyBalanceSeries final : public CsvOutput {
     out << s.steps() << ',' << s.time();
     for (double v : {s.kineticEnergy(), s.potentialEnergy(), c.normal, c.adhesion, c.tangential, c.rolling, c.torsion,
                      c.dissipatedNormal, c.dissipatedTangential, c.dissipatedRolling, c.dissipatedTorsion, e.wallWork,
-                     e.inserted, e.removed, e.wrapped, e.start + c.storedAtStart, auditedBalanceError(e, c)})
+                     e.heldWork, e.inserted, e.removed, e.wrapped, e.gravitySwitch, e.start + c.storedAtStart,
+                     auditedBalanceError(e, c)})
       out << ',' << v;
     out << '\n';
   }
+};
+
+// The case's measurements (protocol/measurement.hpp), one column each, in the order they are declared.
+class MeasurementSeries final : public CsvOutput {
+ public:
+  MeasurementSeries(const Params& p, std::vector<CsvColumn> measured)
+      : CsvOutput(p, "measurement_series"), measured_(std::move(measured)) {}
+
+ private:
+  std::vector<CsvColumn> columns() const override {
+    std::vector<CsvColumn> c = {{"step", "1"}, {"time", "s"}};
+    c.insert(c.end(), measured_.begin(), measured_.end());
+    return c;
+  }
+  void rows(const Simulation& s, std::ostream& out) const override {
+    out << s.steps() << ',' << s.time();
+    for (const auto& m : s.protocol()->measurements()) out << ',' << m->value(s);
+    out << '\n';
+  }
+  std::vector<CsvColumn> measured_;
 };
 
 void commonKeys(Spec& s, const std::string& file) {
@@ -218,6 +239,19 @@ void registerCsvOutputs(Catalog& catalog) {
            "the general contact kernel (slower than a compiled one: for checks, not production runs)");
     commonKeys(s, "energy_balance.csv");
     add<EnergyBalanceSeries>(catalog, std::move(s));
+  }
+  {
+    Spec s("measurement_series", "CSV time series of the case's measurements (one column each, by name, in SI units)");
+    commonKeys(s, "measurements.csv");
+    Factory<Output>::add(catalog, "output", std::move(s), [](const Params& p, BuildContext& c) {
+      requirePlainFileName(p, "file");
+      requireOneSchedule(p);
+      if (c.measurementColumns.empty())
+        throw CaseError(p.where, "a measurement_series needs measurements: declare them under 'measurements'");
+      std::vector<CsvColumn> columns;
+      for (const auto& [name, unit] : c.measurementColumns) columns.push_back({name, unit});
+      return std::make_unique<MeasurementSeries>(p, std::move(columns));
+    });
   }
 }
 

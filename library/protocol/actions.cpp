@@ -6,7 +6,8 @@
 #include "core/text.hpp"
 #include "engine/build_context.hpp"
 #include "engine/simulation.hpp"
-#include "params/common_specs.hpp"
+#include "regions/region.hpp"
+#include "regions/region_key.hpp"
 #include "protocol/protocol.hpp"
 #include "registry/factory.hpp"
 
@@ -30,15 +31,18 @@ class WallSwitch final : public Action {
 
 class RemoveParticles final : public Action {
  public:
-  explicit RemoveParticles(const Box& box) : box_(box) {}
+  explicit RemoveParticles(std::unique_ptr<Region> region) : region_(std::move(region)) {}
   void apply(Simulation& s) const override {
-    const std::size_t n = s.removeFreeParticles([this](const Vec3& x) { return box_.contains(x); });
+    const std::size_t n = s.removeFreeParticles([this](const Vec3& x) { return region_->contains(x); });
     fmt::print("  removed {} particles\n", n);
   }
-  std::string describe() const override { return "remove the free particles in " + pointText(box_.min) + " to " + pointText(box_.max) + " m"; }
+  std::string describe() const override {
+    const Box b = region_->bounds();
+    return "remove the free particles in the region within " + pointText(b.min) + " to " + pointText(b.max) + " m";
+  }
 
  private:
-  Box box_;
+  std::unique_ptr<Region> region_;
 };
 
 class SetGravity final : public Action {
@@ -73,11 +77,11 @@ void registerActions(Catalog& catalog) {
     });
   }
   {
-    Spec s("remove_particles", "removes the free particles whose centre is in a box (cut a fill level), booking "
-                               "their energy as removed");
-    s.section("region", boxSpec(), "the box");
-    Factory<Action>::add(catalog, "action", std::move(s), [](const Params& p, BuildContext&) {
-      return std::make_unique<RemoveParticles>(readBox(p, "region"));
+    Spec s("remove_particles", "removes the free particles whose centre is in a region (cut a fill level: a "
+                               "half_space), booking their energy as removed");
+    regionKey(s, "region", "where particles are removed");
+    Factory<Action>::add(catalog, "action", std::move(s), [](const Params& p, BuildContext& c) {
+      return std::make_unique<RemoveParticles>(makeRegion(p.section("region"), c));
     });
   }
   {

@@ -86,6 +86,8 @@ std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& contex
     events.push_back(std::move(e));
   }
   names.erase(names.begin(), names.begin() + static_cast<long>(kBuiltinVariables.size()));
+  if (names.size() == measurements.size())
+    for (std::size_t k = 0; k < names.size(); ++k) context.measurementColumns.emplace_back(names[k], measurements[k]->unit());
   return std::make_unique<Protocol>(std::move(names), std::move(measurements), std::move(events));
 }
 

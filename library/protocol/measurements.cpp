@@ -7,7 +7,8 @@
 #include "core/diagnostics.hpp"
 #include "engine/build_context.hpp"
 #include "engine/simulation.hpp"
-#include "params/common_specs.hpp"
+#include "regions/region.hpp"
+#include "regions/region_key.hpp"
 #include "protocol/measurement.hpp"
 #include "registry/factory.hpp"
 
@@ -20,21 +21,21 @@ class Selection {
   Selection(const Params& p, BuildContext& context, bool hasRegion) {
     if (p.has("species"))
       for (const auto& name : p.strings("species")) species_.push_back(context.species.index(name));
-    if (hasRegion && p.has("region")) box_ = readBox(p, "region");
+    if (hasRegion && p.has("region")) region_ = std::shared_ptr<const Region>(makeRegion(p.section("region"), context));
   }
   template <class Visit>
   void forEach(const Simulation& s, Visit&& visit) const {
     const auto& p = s.particles();
     for (std::size_t i = 0; i < p.mobile(); ++i) {
       if (!species_.empty() && std::find(species_.begin(), species_.end(), p.species[i]) == species_.end()) continue;
-      if (box_ && !box_->contains(p.position[i])) continue;
+      if (region_ && !region_->contains(p.position[i])) continue;
       visit(i);
     }
   }
 
  private:
   std::vector<int> species_;
-  std::optional<Box> box_;
+  std::shared_ptr<const Region> region_;
 };
 
 int axisOf(const Params& p) { return p.string("component")[0] - 'x'; }
@@ -120,7 +121,7 @@ class WallForce final : public Measurement {
 
 void declareSelection(Spec& s, bool region) {
   s.references("species", "species", "only particles of these species (default: every free particle)").optional();
-  if (region) s.section("region", boxSpec(), "only particles whose centre is in this box (default: all)").optional();
+  if (region) regionKey(s, "region", "only particles whose centre is in this region (default: all)").optional();
 }
 
 void declareName(Spec& s) {

@@ -34,7 +34,8 @@ _ENERGY_SERIES = {
 _ENERGY_BALANCE = {c: "J" for c in (
     "kinetic", "potential", "stored_normal", "stored_adhesion", "stored_tangential", "stored_rolling",
     "stored_torsion", "dissipated_normal", "dissipated_tangential", "dissipated_rolling", "dissipated_torsion",
-    "work_by_walls", "inserted", "removed", "periodic_wrapping", "at_start", "balance_error")}
+    "work_by_walls", "work_by_held_particles", "inserted", "removed", "periodic_wrapping", "gravity_switch",
+    "at_start", "balance_error")}
 
 # One table for the three outputs: no column name means different things in two of them.
 DOCUMENTED_UNITS = {**_COMMON, **_PARTICLE_TRACE, **_ENERGY_SERIES, **_ENERGY_BALANCE}

@@ -26,7 +26,7 @@ sys.path.insert(0, str(ROOT / "python"))
 from dpmapp.csv_units import DOCUMENTED_UNITS  # noqa: E402
 
 HEADER_CELL = re.compile(r"^(?P<name>[a-z][a-z0-9_]*) \[(?P<unit>[^\[\]]+)\]$")
-SI_UNITS = {"1", "s", "m", "m/s", "rad/s", "N", "N m", "J"}
+SI_UNITS = {"1", "s", "m", "m/s", "rad/s", "N", "N m", "J", "kg"}
 
 CASE = """simulation: {end_time: 0.002 s, time_step: 1e-5 s, gravity: [0, 0, -9.81],
              domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}}
@@ -35,8 +35,14 @@ contact_laws: [{normal: {type: linear_spring_dashpot, stiffness: 1000, damping: 
 particles:
   - {type: particle, species: glass, position: [0.005, 0.005, 0.0012], radius: 1 mm, angular_velocity: [0, 0, 3]}
 walls: [{type: plane, species: glass, point: [0, 0, 0], normal: [0, 0, 1]}]
+measurements:
+  - {name: ke, type: kinetic_energy}
+  - {name: floor_force, type: wall_force, wall: 0, component: z}
+  - {name: n, type: count}
 outputs:
 """
+# The measurement_series' columns are the case's measurements, with each type's unit (protocol/measurements.cpp).
+MEASURED = {"ke": "J", "floor_force": "N", "n": "1"}
 
 
 def csv_output_types():
@@ -69,7 +75,7 @@ class CsvUnits(unittest.TestCase):
 
     def test_the_schema_names_the_three_csv_outputs(self):
         # If this fails a CSV output was added or renamed: the rest of the test covers it already.
-        self.assertEqual(set(self.types), {"particle_trace", "energy_series", "energy_balance"})
+        self.assertEqual(set(self.types), {"particle_trace", "energy_series", "energy_balance", "measurement_series"})
 
     def test_every_column_has_its_si_unit(self):
         for output, file in self.types.items():
@@ -87,8 +93,9 @@ class CsvUnits(unittest.TestCase):
                 self.assertGreater(len(lines), 2, f"{file}: rows")
                 for row in lines[1:]:
                     self.assertEqual(len(row.split(",")), len(cells), f"{file}: {row}")
+                documented = {**DOCUMENTED_UNITS, **MEASURED} if output == "measurement_series" else DOCUMENTED_UNITS
                 for m in parsed:
-                    self.assertEqual(m["unit"], DOCUMENTED_UNITS.get(m["name"]),
+                    self.assertEqual(m["unit"], documented.get(m["name"]),
                                      f"{file}: {m['name']} [{m['unit']}] against docs/output-layout.md")
 
 
