@@ -109,6 +109,8 @@ Spec buildCaseSpec() {
   s.componentList("measurements", "measurement",
                   "named quantities of the run, for event conditions and the measurement_series output");
   s.sectionList("events", eventSpec(), "what happens to the run at a time or when a condition becomes true");
+  s.sectionList("controllers", controllerSpec(), "PID laws that drive an actuator (a wall's velocity) so that a "
+                                                 "measurement follows a target (a servo lid at a pressure)");
   s.componentList("boundaries", "boundary", "boundary conditions");
   s.componentList("outputs", "output", "results written during the run");
   s.componentList("stages", "stage", "analysis stages run after the simulation, in order");

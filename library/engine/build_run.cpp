@@ -285,7 +285,8 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   for (auto& b : runBoundaries) plan.simulation->addDuringRun(std::move(b));
   if (protocol) {
     plan.notes.push_back("protocol: " + std::to_string(protocol->measurements().size()) + " measurements, " +
-                         std::to_string(protocol->events().size()) + " events");
+                         std::to_string(protocol->events().size()) + " events, " +
+                         std::to_string(protocol->controllers().size()) + " controllers");
     plan.simulation->setProtocol(std::move(protocol));
   }
   for (auto& inserter : inserters)

@@ -102,6 +102,7 @@ class Simulation {
   void setWallEnabled(std::size_t wall, bool on);
   bool wallEnabled(std::size_t wall) const { return wallOn_.empty() || wallOn_[wall]; }
   void setGravity(const Vec3& gravity);
+  void setControlledWallVelocity(std::size_t wall, const Vec3& v) { walls_.at(wall)->setControlledVelocity(v, time_); }
   template <class Inside>
   std::size_t removeFreeParticles(Inside&& inside) {
     std::size_t n = 0;

@@ -212,6 +212,7 @@ void Simulation::restoreState(BinaryReader& in) {
   energy_.gravitySwitch = gravitySwitch;
   settings_.gravity = gravity;
   wallOn_ = std::move(wallOn);
+  if (protocol_) protocol_->reapplyControllers(*this);
   ledger_ = ledger;
   rng_ = rng;
   particles_ = std::move(particles);

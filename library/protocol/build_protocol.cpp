@@ -39,10 +39,27 @@ Spec eventSpec() {
   return s;
 }
 
+Spec controllerSpec() {
+  Spec s("controller", "a PID law driving an actuator so that a measurement follows its target (protocol/controller.hpp)");
+  s.string("name", "a name for the log and summary.json");
+  s.string("measurement", "the name of the measurement it controls");
+  s.function("target", Dimension::none(), "the target, in the measurement's SI unit; may depend on t");
+  s.real("proportional", Dimension::none(), "P: actuator units per measurement unit (m/s per N for a lid's velocity "
+                                            "from its force); its sign says which way the actuator corrects")
+      .byDefault("0");
+  s.real("integral", Dimension::none(), "I: actuator units per measurement unit and second").byDefault("0");
+  s.real("derivative", Dimension::none(), "D: actuator units per measurement unit per second").byDefault("0");
+  s.reals("limits", Dimension::none(), "[low, high]: the actuator's range (in its SI unit)").optional().count(2);
+  s.integer("every_steps", "apply the law every this many steps").byDefault("1").in(Range::positive());
+  s.component("actuator", "actuator", "what the law drives");
+  return s;
+}
+
 std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& context, Diagnostics& errors) {
   const ParamsList& measurementItems = root.list("measurements");
   const ParamsList& eventItems = root.list("events");
-  if (measurementItems.empty() && eventItems.empty()) return nullptr;
+  const ParamsList& controllerItems = root.list("controllers");
+  if (measurementItems.empty() && eventItems.empty() && controllerItems.empty()) return nullptr;
   std::vector<std::string> names = kBuiltinVariables;
   std::vector<std::unique_ptr<Measurement>> measurements;
   for (const auto& item : measurementItems) {
@@ -86,9 +103,39 @@ std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& contex
     events.push_back(std::move(e));
   }
   names.erase(names.begin(), names.begin() + static_cast<long>(kBuiltinVariables.size()));
+  std::vector<Controller> controllers;
+  for (const auto& item : controllerItems) {
+    Controller c;
+    c.name = item.string("name");
+    const auto found = std::find(names.begin(), names.end(), item.string("measurement"));
+    if (found == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      errors.error(item.whereOf("measurement"), "no measurement is named '" + item.string("measurement") + "'" +
+                                                    (known.empty() ? " (the case declares none)" : " (declared: " + known + ")"));
+    } else {
+      c.measurement = static_cast<std::size_t>(found - names.begin());
+    }
+    c.target = item.function("target");
+    c.proportional = item.real("proportional");
+    c.integral = item.real("integral");
+    c.derivative = item.real("derivative");
+    if (item.has("limits")) {
+      c.low = item.reals("limits")[0], c.high = item.reals("limits")[1];
+      if (!(c.high > c.low)) errors.error(item.whereOf("limits"), "'limits' is [low, high] with high > low");
+    }
+    c.everySteps = item.integer("every_steps");
+    try {
+      c.actuator = Factory<Actuator>::make(item.section("actuator"), context);
+    } catch (const CaseError& err) {
+      for (const auto& d : err.diagnostics().items()) errors.error(d.where, d.message);
+    }
+    controllers.push_back(std::move(c));
+  }
   if (names.size() == measurements.size())
     for (std::size_t k = 0; k < names.size(); ++k) context.measurementColumns.emplace_back(names[k], measurements[k]->unit());
-  return std::make_unique<Protocol>(std::move(names), std::move(measurements), std::move(events));
+  return std::make_unique<Protocol>(std::move(names), std::move(measurements), std::move(events),
+                                    std::move(controllers));
 }
 
 }  // namespace dpm

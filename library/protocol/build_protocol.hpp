@@ -12,6 +12,7 @@ class Diagnostics;
 class Spec;
 
 std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& context, Diagnostics& errors);
-Spec eventSpec();  // the `events` items, for the case's spec
+Spec eventSpec();       // the `events` items, for the case's spec
+Spec controllerSpec();  // the `controllers` items
 
 }  // namespace dpm

@@ -12,10 +12,14 @@
 namespace dpm {
 
 Protocol::Protocol(std::vector<std::string> measurementNames, std::vector<std::unique_ptr<Measurement>> measurements,
-                   std::vector<Event> events)
-    : names_(std::move(measurementNames)), measurements_(std::move(measurements)), events_(std::move(events)) {}
+                   std::vector<Event> events, std::vector<Controller> controllers)
+    : names_(std::move(measurementNames)), measurements_(std::move(measurements)), events_(std::move(events)),
+      controllers_(std::move(controllers)) {}
 
-void Protocol::afterStep(const Simulation& s) {
+void Protocol::afterStep(Simulation& s) {
+  for (auto& c : controllers_)
+    if (s.steps() % c.everySteps == 0)
+      c.update(s, measurements_[c.measurement]->value(s), s.time(), static_cast<double>(c.everySteps) * s.settings().timeStep);
   std::vector<double> values;  // t, step, particles, then the measurements: only when a condition is due
   for (std::uint32_t k = 0; k < events_.size(); ++k) {
     Event& e = events_[k];
@@ -58,6 +62,12 @@ void Protocol::saveState(BinaryWriter& out) const {
   }
   out.put<std::uint64_t>(pending_.size());
   for (const auto k : pending_) out.put<std::uint32_t>(k);
+  for (const auto& c : controllers_) c.saveState(out);
+}
+
+void Protocol::reapplyControllers(Simulation& s) const {
+  for (const auto& c : controllers_)
+    if (c.started) c.actuator->set(s, c.output);
 }
 
 void Protocol::restoreState(BinaryReader& in) {
@@ -76,6 +86,7 @@ void Protocol::restoreState(BinaryReader& in) {
     if (index >= events_.size()) in.fail("a pending event that the case does not have");
     pending_.push_back(index);
   }
+  for (auto& c : controllers_) c.restoreState(in);
 }
 
 }  // namespace dpm

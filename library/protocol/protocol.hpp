@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
+#include "protocol/controller.hpp"
 #include "protocol/measurement.hpp"
 
 namespace dpm {
@@ -45,25 +46,29 @@ struct Event {
 class Protocol {
  public:
   Protocol(std::vector<std::string> measurementNames, std::vector<std::unique_ptr<Measurement>> measurements,
-           std::vector<Event> events);
+           std::vector<Event> events, std::vector<Controller> controllers);
 
   const std::vector<std::string>& measurementNames() const { return names_; }
   const std::vector<std::unique_ptr<Measurement>>& measurements() const { return measurements_; }
   const std::vector<Event>& events() const { return events_; }
+  const std::vector<Controller>& controllers() const { return controllers_; }
 
-  // At the end of a step: which events fire (logged), to act in the next step.
-  void afterStep(const Simulation& s);
+  // At the end of a step: which events fire (logged), to act in the next step; the controllers' laws, whose
+  // outputs act from the next step on.
+  void afterStep(Simulation& s);
   bool hasPending() const { return !pending_.empty(); }
   // In the next step, where particles may change: applies the pending actions in firing order.
   void applyPending(Simulation& s);
 
   void saveState(BinaryWriter& out) const;
   void restoreState(BinaryReader& in);
+  void reapplyControllers(Simulation& s) const;  // after restoreState: the actuators as they were
 
  private:
   std::vector<std::string> names_;
   std::vector<std::unique_ptr<Measurement>> measurements_;
   std::vector<Event> events_;
+  std::vector<Controller> controllers_;
   std::vector<std::uint32_t> pending_;  // events fired, actions not yet applied
 };
 

@@ -28,6 +28,7 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerHeldMotions(catalog);
   registerMeasurements(catalog);
   registerActions(catalog);
+  registerActuators(catalog);
   registerOutputs(catalog);
   registerCsvOutputs(catalog);
   registerHdf5Output(catalog);

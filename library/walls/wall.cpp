@@ -17,7 +17,7 @@ void Wall::contacts(const Vec3& x, double range, std::vector<WallContact>& out) 
 }
 
 void Wall::advance(double t, double dt) {
-  const Vec3 v = motion_.velocity(t + 0.5 * dt);
+  const Vec3 v = motion_.velocity(t + 0.5 * dt) + controlled_;
   const Vec3 w = motion_.angularVelocity(t + 0.5 * dt);
   reference_ += v * dt;
   const double angle = w.norm() * dt;
@@ -27,8 +27,13 @@ void Wall::advance(double t, double dt) {
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(rotation_, Eigen::ComputeFullU | Eigen::ComputeFullV);
     rotation_ = svd.matrixU() * svd.matrixV().transpose();
   }
-  velocity_ = motion_.velocity(t + dt);
+  velocity_ = motion_.velocity(t + dt) + controlled_;
   angularVelocity_ = motion_.angularVelocity(t + dt);
+}
+
+void Wall::setControlledVelocity(const Vec3& v, double t) {
+  controlled_ = v;
+  velocity_ = motion_.velocity(t) + controlled_;
 }
 
 void Wall::saveState(BinaryWriter& out) const {

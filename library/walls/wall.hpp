@@ -54,6 +54,9 @@ class Wall {
   const Eigen::Matrix3d& rotation() const { return rotation_; }  // body frame to world frame
   // Moves the wall from time t to t + dt (midpoint rule for both translation and rotation).
   void advance(double t, double dt);
+  // A controller's part of the velocity (protocol/controller.hpp), added to the prescribed one from time t on.
+  // Not in the wall's checkpoint state: the controller keeps it and sets it again on restart.
+  void setControlledVelocity(const Vec3& v, double t);
   virtual SurfaceMesh surface(const Box& view) const = 0;
 
   // For the periodic-axis rule (engine/scene_rules.hpp): a wall may meet a periodic axis only if a shift
@@ -84,6 +87,7 @@ class Wall {
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   WallMotion motion_;
   Vec3 velocity_, angularVelocity_;
+  Vec3 controlled_ = Vec3::Zero();
 };
 
 // Adds the motion keys (velocity, angular_velocity) to a wall's spec.
