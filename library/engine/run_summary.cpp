@@ -116,7 +116,7 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
        {{"at_start", e.start}, {"now", e.now}, {"kinetic_now", sim.kineticEnergy()},
         {"potential_now", sim.potentialEnergy()}, {"work_by_walls", e.wallWork},
         {"work_by_held_particles", e.heldWork}, {"brought_by_insertion", e.inserted},
-        {"carried_out_by_removal", e.removed}, {"periodic_wrapping", e.wrapped},
+        {"carried_out_by_removal", e.removed}, {"periodic_wrapping", e.wrapped}, {"gravity_switch", e.gravitySwitch},
         {"dissipated_or_stored_in_contacts", e.dissipated()}}},
       {"cost", {{"wall_seconds", wall}, {"steps_timed", steps}, {"particle_steps", particleSteps},
                 {"particle_steps_per_second", wall > 0 ? particleSteps / wall : 0.0},
@@ -128,6 +128,14 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
       {"case_overrides", overrides}};
   summary["files"] = files;
   summary["files"].push_back("summary.json");
+  if (const Protocol* protocol = sim.protocol()) {  // what the events and controllers did (docs/protocol.md)
+    json events = json::array(), controllers = json::array();
+    for (const auto& e : protocol->events()) events.push_back({{"name", e.name}, {"fired", e.fired}});
+    for (const auto& c : protocol->controllers())
+      controllers.push_back({{"name", c.name}, {"output", c.output}, {"last_error", c.lastError}});
+    summary["events"] = events;
+    summary["controllers"] = controllers;
+  }
   if (sim.settings().energyAudit) {  // asked for by an energy_balance output
     const ContactEnergyLedger& c = sim.contactEnergy();
     summary["energy_J"]["contact_audit"] = {

@@ -203,6 +203,20 @@ class Sessions(unittest.TestCase):
         self.assertEqual((folder / "summary.json").read_bytes(), summary)
         self.assertEqual(sorted(p.name for p in folder.rglob("*")), before)
 
+    def test_the_log_and_the_summary_name_the_events_that_fired(self):
+        """An event at t = 0.01 s (step 100 of the free fall below: dt = 1e-4 s) is logged once with its time and
+        step, and summary.json counts it; one that never comes (t = 1 s) is counted as fired 0 times."""
+        case = self.tmp / "fall.yaml"
+        case.write_text(FALL.replace("PARTICLES", "  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}")
+                        + "events:\n  - {name: tilt, at: 0.01 s, actions: [{type: set_gravity, gravity: [1, 0, -9.81]}]}\n"
+                        + "  - {name: never, at: 1 s, actions: [{type: set_gravity, gravity: [0, 0, 0]}]}\n")
+        r = dpmapp("run", case, "-o", self.tmp / "run")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual(r.stdout.count("event 'tilt' at t = 0.01 s (step 100): gravity (1, 0, -9.81) m/s^2"), 1, r.stdout)
+        self.assertNotIn("event 'never'", r.stdout)
+        summary = json.loads((self.tmp / "run/summary.json").read_text())
+        self.assertEqual(summary["events"], [{"name": "tilt", "fired": 1}, {"name": "never", "fired": 0}])
+
     def test_file_lists_agree_after_run_and_resume(self):
         """The 'outputs in' list and summary.json's files: the same after one run and after a stop and resume
         (relative to the run folder, however it was named), and every file listed exists."""
