@@ -2,6 +2,7 @@
 
 #include "boundaries/boundary.hpp"
 #include "contact/slots.hpp"
+#include "insertion/file_insertion.hpp"
 #include "insertion/inserter.hpp"
 #include "insertion/rough_base.hpp"
 #include "insertion/size_distribution.hpp"
@@ -25,6 +26,7 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerSizeDistributions(catalog);
   registerInserters(catalog);
   registerRoughBase(catalog);
+  registerFileInsertion(catalog);
   registerHeldMotions(catalog);
   registerMeasurements(catalog);
   registerActions(catalog);

@@ -11,10 +11,11 @@
 The files and their layout: docs/output-layout.md in the dpmapp repository.
 """
 from .errors import NotARunFolderError, UnknownOutputError, UnreadableOutputError
+from .particle_table import write_particle_table
 from .run_folder import Run, open_run
 from .series import Series, read_series
 from .snapshots import ArrayGroup, Snapshot, SnapshotFile
 
 __version__ = "0.1.0"
 __all__ = ["open_run", "Run", "SnapshotFile", "Snapshot", "ArrayGroup", "Series", "read_series",
-           "NotARunFolderError", "UnknownOutputError", "UnreadableOutputError"]
+           "NotARunFolderError", "UnknownOutputError", "UnreadableOutputError", "write_particle_table"]

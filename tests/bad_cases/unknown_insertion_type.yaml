@@ -1,5 +1,5 @@
 # An unknown component type with no close match: insertion type 'pour' lists the valid insertion types.
-# expect: unknown_insertion_type.yaml:14:11: error: unknown insertion type 'pour' (valid insertion types: 'lattice', 'particle', 'random_box', 'rate_box', 'rough_base')
+# expect: unknown_insertion_type.yaml:14:11: error: unknown insertion type 'pour' (valid insertion types: 'from_file', 'lattice', 'particle', 'random_box', 'rate_box', 'rough_base')
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

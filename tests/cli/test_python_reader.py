@@ -119,6 +119,24 @@ class PythonReader(unittest.TestCase):
         self.assertEqual(len(matches), 1, f"exactly one particle at {particle['position']}")
         return matches[0]
 
+    def test_a_snapshot_written_as_a_table_starts_a_run_where_it_left_off(self):
+        """write_particle_table + from_file: a run started from the last snapshot's table has, at its own first
+        snapshot (t = 0), every particle exactly where and as fast as the table says (shortest round trip of a
+        double through repr: exact)."""
+        last = self.snapshots[-1]
+        table = self.tmp / "packing.csv"
+        self.assertEqual(dpmapp.write_particle_table(last, table), len(last))
+        restart = self.case.split("particles:")[0] + (
+            "particles:\n  - {type: from_file, file: packing.csv}\nwalls:" + self.case.split("walls:")[1])
+        (self.tmp / "again.yaml").write_text(restart)
+        run = subprocess.run([str(DPMAPP), "run", str(self.tmp / "again.yaml"), "-o", str(self.tmp / "again"),
+                              "--steps", "1"], capture_output=True, text=True, timeout=300)
+        self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
+        first = next(iter(dpmapp.open_run(self.tmp / "again").snapshots()))
+        order = np.argsort(first.id)  # the new run numbers its particles in the table's order (the rows of `last`)
+        for name in ("position", "velocity", "angular_velocity", "radius", "species", "mass"):
+            np.testing.assert_array_equal(np.asarray(getattr(first, name))[order], np.asarray(getattr(last, name)), name)
+
     def test_summary_and_case_are_the_files(self):
         self.assertEqual(self.opened.summary, json.loads((self.folder / "summary.json").read_text()))
         self.assertEqual(self.opened.summary["status"], "complete")
