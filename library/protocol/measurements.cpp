@@ -107,16 +107,21 @@ class LargestPosition final : public Measurement {
   int axis_;
 };
 
-// The force the particles exerted on a wall in the last step (walls/wall.hpp), one component.
-class WallForce final : public Measurement {
+// The force (or the torque about the wall's reference point) the particles exerted on a wall in the last step
+// (walls/wall.hpp), one component.
+class WallLoad final : public Measurement {
  public:
-  WallForce(const Params& p, std::size_t wall) : wall_(wall), axis_(axisOf(p)) {}
-  double value(const Simulation& s) const override { return s.walls().at(wall_)->force[axis_]; }
-  std::string unit() const override { return "N"; }
+  WallLoad(const Params& p, std::size_t wall, bool torque) : wall_(wall), axis_(axisOf(p)), torque_(torque) {}
+  double value(const Simulation& s) const override {
+    const Wall& w = *s.walls().at(wall_);
+    return (torque_ ? w.torque : w.force)[axis_];
+  }
+  std::string unit() const override { return torque_ ? "N m" : "N"; }
 
  private:
   std::size_t wall_;
   int axis_;
+  bool torque_;
 };
 
 void declareSelection(Spec& s, bool region) {
@@ -176,17 +181,20 @@ void registerMeasurements(Catalog& catalog) {
       return std::make_unique<LargestPosition>(p, c);
     });
   }
-  {
-    Spec s("wall_force", "one component of the force the particles exerted on a wall in the last step, N");
+  for (const bool torque : {false, true}) {
+    Spec s(torque ? "wall_torque" : "wall_force",
+           torque ? "one component of the torque the particles exerted on a wall in the last step, about its reference "
+                    "point (a drum's driving torque), N m"
+                  : "one component of the force the particles exerted on a wall in the last step, N");
     declareName(s);
     s.integer("wall", "the wall's index in 'walls' (from 0)").in(Range::nonNegative());
     declareComponent(s);
-    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [torque](const Params& p, BuildContext& c) {
       const auto wall = static_cast<std::size_t>(p.integer("wall"));
       if (wall >= c.wallCount)
         throw CaseError(p.whereOf("wall"), "there is no wall " + std::to_string(wall) + ": the case has " +
                                                std::to_string(c.wallCount) + " walls (indices from 0)");
-      return std::make_unique<WallForce>(p, wall);
+      return std::make_unique<WallLoad>(p, wall, torque);
     });
   }
 }

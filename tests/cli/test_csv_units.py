@@ -39,10 +39,11 @@ measurements:
   - {name: ke, type: kinetic_energy}
   - {name: floor_force, type: wall_force, wall: 0, component: z}
   - {name: n, type: count}
+  - {name: floor_torque, type: wall_torque, wall: 0, component: x}
 outputs:
 """
 # The measurement_series' columns are the case's measurements, with each type's unit (protocol/measurements.cpp).
-MEASURED = {"ke": "J", "floor_force": "N", "n": "1"}
+MEASURED = {"ke": "J", "floor_force": "N", "n": "1", "floor_torque": "N m"}
 
 
 def csv_output_types():

@@ -93,6 +93,19 @@ TEST(Events, ADisabledWallLetsGoAndTheWallForceIsMeasured) {
   EXPECT_LT(s.particles().position[0].z(), z - 0.5 * kG * std::pow(99 * kDt, 2) * 0.9);
 }
 
+TEST(Events, AWallTorqueIsTheMomentOfTheContactForceAboutItsReference) {
+  // A bead resting on a floor whose reference point is the origin, 0.3 m away along x: the floor carries m g at
+  // (0.3, 0, 0), a moment (0.3, 0, 0) x (0, 0, -m g) = (0, 0.3 m g, 0) about the origin.
+  std::string yaml = fallCase("measurements:\n  - {name: moment, type: wall_torque, wall: 0, component: y}\n",
+                              "walls:\n  - {type: plane, species: g, point: [0, 0, 0], normal: [0, 0, 1]}\n");
+  yaml.replace(yaml.find("position: [0, 0, 0.5]"), 21, "position: [0.3, 0, 0.000999]");
+  RunPlan plan = test::planFromYaml("event_torque", yaml);
+  Simulation& s = *plan.simulation;
+  stepTo(s, 400);
+  const double weight = s.particles().mass(0) * kG;
+  EXPECT_NEAR(s.protocol()->measurements()[0]->value(s), 0.3 * weight, 1e-3 * 0.3 * weight);
+}
+
 TEST(Events, APendingEventSurvivesACheckpointBitForBit) {
   // Fires at the end of step 100, where the checkpoint is taken: its action is pending in the saved state.
   const std::string yaml = fallCase(
