@@ -59,6 +59,10 @@ std::string formatNumber(double v) {
   return s.str();
 }
 
+std::string formatVector(const Vec3& v) {
+  return "(" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + ")";
+}
+
 std::string trim(const std::string& s) {
   const auto begin = s.find_first_not_of(" \t\r\n");
   if (begin == std::string::npos) return {};

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "core/vec.hpp"
+
 namespace dpm {
 
 // Edit distance (insertions, deletions, substitutions, adjacent transpositions).
@@ -18,5 +20,7 @@ std::string trim(const std::string& s);
 
 // A number as a person would write it in a message: "0.001", "5.1e-05".
 std::string formatNumber(double v);
+// A vector as "(x, y, z)", each component by formatNumber.
+std::string formatVector(const Vec3& v);
 
 }  // namespace dpm

@@ -5,6 +5,7 @@
 
 #include "boundaries/boundary.hpp"
 #include "core/box.hpp"
+#include "core/diagnostics.hpp"
 #include "params/params.hpp"
 #include "particles/species.hpp"
 
@@ -17,6 +18,9 @@ class BuildContext {
       : species(species), domain(domain), endTime(endTime), rng(rng), caseFolder(std::move(caseFolder)) {}
 
   int speciesIndex(const Params& p, const std::string& key) const { return species.index(p.string(key)); }
+  // The wall a component names by its index in 'walls' (key `key`, declared by declareWallIndex); throws
+  // CaseError when the case has no such wall. Valid once the walls are built (wallCount).
+  std::size_t wallIndex(const Params& p, const std::string& key = "wall") const;
 
   const SpeciesTable& species;
   const Box domain;
@@ -28,5 +32,13 @@ class BuildContext {
   // The case's measurements (name, SI unit), set once they are built, for the measurement_series output.
   std::vector<std::pair<std::string, std::string>> measurementColumns;
 };
+
+inline std::size_t BuildContext::wallIndex(const Params& p, const std::string& key) const {
+  const auto wall = static_cast<std::size_t>(p.integer(key));
+  if (wall >= wallCount)
+    throw CaseError(p.whereOf(key), "there is no wall " + std::to_string(wall) + ": the case has " +
+                                        std::to_string(wallCount) + " walls (indices from 0)");
+  return wall;
+}
 
 }  // namespace dpm

@@ -59,8 +59,7 @@ void Simulation::holdParticles(std::vector<std::unique_ptr<HeldMotion>> motions,
   motionOfSpecies_ = std::move(motionOfSpecies);
   heldMove_ = std::any_of(motions_.begin(), motions_.end(), [](const auto& m) { return m->moves(); });
   particles_.holdBySpecies(motionOfSpecies_);
-  for (std::size_t i = particles_.mobile(); i < particles_.owned(); ++i)
-    motions_[static_cast<std::size_t>(particles_.motion[i])]->setVelocity(particles_, i, time_);
+  startHeldParticles(0);
   makeGhosts();
   buildNeighbourSearch();
   listValid_ = false;
@@ -117,6 +116,12 @@ bool Simulation::kickAndDrift(double dt) {
   return !haveReference || r.largestMoveSq > 0.25 * settings_.skin * settings_.skin;
 }
 
+void Simulation::startHeldParticles(std::uint64_t firstId) {
+  for (std::size_t i = particles_.mobile(); i < particles_.owned(); ++i)
+    if (particles_.id[i] >= firstId)
+      motions_[static_cast<std::size_t>(particles_.motion[i])]->setVelocity(particles_, i, time_);
+}
+
 double Simulation::moveHeldParticles(double dt) {
   auto& p = particles_;
   for (auto& m : motions_) m->begin(time_, dt);
@@ -170,12 +175,7 @@ std::unordered_map<std::uint64_t, ContactState> Simulation::touchingPairs(const 
 
 bool Simulation::applyRunTimeChanges(double dt, bool checkDomain) {
   std::size_t removedNow = checkDomain ? handleParticlesOutsideDomain() : 0, insertedNow = 0;
-  if (protocol_ && protocol_->hasPending()) {
-    removedByEvents_ = 0;
-    protocol_->applyPending(*this);
-    removedNow += removedByEvents_;
-    removed_ -= removedByEvents_;  // counted once, below
-  }
+  if (protocol_ && protocol_->hasPending()) removedNow += protocol_->applyPending(*this);
   if (!runBoundaries_.empty()) {
     const double before = kineticEnergy() + potentialEnergy();
     std::size_t byBoundaries = 0;
@@ -196,9 +196,7 @@ bool Simulation::applyRunTimeChanges(double dt, bool checkDomain) {
   }
   if (holdSome) {
     particles_.holdBySpecies(motionOfSpecies_);
-    for (std::size_t i = particles_.mobile(); i < particles_.owned(); ++i)
-      if (particles_.id[i] >= particles_.nextId() - insertedNow)  // the ones just made
-        motions_[static_cast<std::size_t>(particles_.motion[i])]->setVelocity(particles_, i, time_);
+    startHeldParticles(particles_.nextId() - insertedNow);  // the ones just made
   }
   removed_ += removedNow;
   inserted_ += insertedNow;
@@ -518,13 +516,15 @@ Simulation::Overlap Simulation::largestOverlap() const {
     if (depth > 0) consider(depth, std::min(p.radius[i], p.radius[j]), std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]), -1);
   });
   std::vector<WallContact> found;
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (std::size_t i = 0; i < p.mobile() && wallEnabled(w); ++i) {
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (!wallEnabled(w)) continue;
+    for (std::size_t i = 0; i < p.mobile(); ++i) {
       found.clear();
       walls_[w]->contacts(p.position[i], p.radius[i], found);
       for (const auto& contact : found)
         consider(p.radius[i] - contact.distance, p.radius[i], p.id[i], 0, static_cast<int>(w));
     }
+  }
   return worst;
 }
 

@@ -103,6 +103,8 @@ class Simulation {
   bool wallEnabled(std::size_t wall) const { return wallOn_.empty() || wallOn_[wall]; }
   void setGravity(const Vec3& gravity);
   void setControlledWallVelocity(std::size_t wall, const Vec3& v) { walls_.at(wall)->setControlledVelocity(v, time_); }
+  // Returns how many it removed; like a boundary's, they are counted in removed() by the run-time changes that
+  // called it (applyRunTimeChanges), and only there may it be called.
   template <class Inside>
   std::size_t removeFreeParticles(Inside&& inside) {
     std::size_t n = 0;
@@ -112,8 +114,6 @@ class Simulation {
         particles_.removeOwned(i);
         ++n;
       }
-    removed_ += n;
-    removedByEvents_ += n;
     return n;
   }
   std::size_t inserted() const { return inserted_; }
@@ -194,6 +194,7 @@ class Simulation {
   void listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept);
   bool kickAndDrift(double dt);  // returns whether the pair list must be rebuilt
   double moveHeldParticles(double dt);  // their prescribed motion; returns the largest squared move since the list
+  void startHeldParticles(std::uint64_t firstId);  // the velocities of the held particles with ids from firstId
   void bookHeldWork();  // the work the moving held particles did in this force computation
   void updateGhosts();
   void buildNeighbourSearch();
@@ -239,7 +240,6 @@ class Simulation {
   std::vector<std::int16_t> motionOfSpecies_;  // empty when nothing is held
   std::unique_ptr<Protocol> protocol_;
   std::vector<char> wallOn_;  // empty: every wall acts
-  std::size_t removedByEvents_ = 0;  // in this step's run-time changes
   bool heldMove_ = false;  // some held particles move (not all fixed)
   std::mt19937_64 rng_;
   std::size_t inserted_ = 0, removed_ = 0, leftDomain_ = 0;

@@ -123,8 +123,8 @@ class FileInsertion final : public Inserter {
       if (!(r.radius > 0) || !std::isfinite(r.radius)) fail("the radius must be a positive number");
       if (!r.x.allFinite() || !r.v.allFinite() || !r.w.allFinite()) fail("a value is not finite");
       if (!context.domain.contains(r.x))
-        fail("the particle's centre (" + formatNumber(r.x.x()) + ", " + formatNumber(r.x.y()) + ", " +
-             formatNumber(r.x.z()) + ") m lies outside the domain; enlarge 'simulation.domain' or give a 'shift'");
+        fail("the particle's centre " + formatVector(r.x) +
+             " m lies outside the domain; enlarge 'simulation.domain' or give a 'shift'");
       rows_.push_back(r);
     }
     if (column.empty()) throw CaseError(where_, "the particle table '" + name + "' is empty");

@@ -53,8 +53,7 @@ class RigidMotion final : public HeldMotion {
     p.velocity[i] = velocity_(t) + p.angularVelocity[i].cross(p.position[i] - reference_);
   }
   std::string describe() const override {
-    return "rigid motion about (" + formatNumber(reference_.x()) + ", " + formatNumber(reference_.y()) + ", " +
-           formatNumber(reference_.z()) + ") m";
+    return "rigid motion about " + formatVector(reference_) + " m";
   }
   void saveState(BinaryWriter& out) const override { out.put(reference_); }
   void restoreState(BinaryReader& in) override {
@@ -99,8 +98,7 @@ class ConveyorMotion final : public HeldMotion {
     p.velocity[i] = speed_(t) * direction_;
     p.angularVelocity[i].setZero();
   }
-  std::string describe() const override { return "conveyor along (" + formatNumber(direction_.x()) + ", " +
-                                                  formatNumber(direction_.y()) + ", " + formatNumber(direction_.z()) + ")"; }
+  std::string describe() const override { return "conveyor along " + formatVector(direction_); }
 
  private:
   Vec3 direction_;

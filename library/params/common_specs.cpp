@@ -13,6 +13,8 @@ Spec boxSpec() {
   return s;
 }
 
+void declareWallIndex(Spec& s) { s.integer("wall", "the wall's index in 'walls' (from 0)").in(Range::nonNegative()); }
+
 Box readBox(const Params& p, const std::string& key) {
   const Params& b = p.section(key);
   if ((b.vector("max").array() <= b.vector("min").array()).any())

@@ -11,5 +11,7 @@ Spec boxSpec();                                       // {min, max}
 Box readBox(const Params& p, const std::string& key);
 // Output file names stay inside the run's folder: throws CaseError unless `key` is a plain file name.
 void requirePlainFileName(const Params& p, const std::string& key);
+// The key `wall`: a wall by its index in 'walls' (read with BuildContext::wallIndex).
+void declareWallIndex(Spec& s);
 
 }  // namespace dpm

@@ -6,6 +6,7 @@
 #include "core/text.hpp"
 #include "engine/build_context.hpp"
 #include "engine/simulation.hpp"
+#include "params/common_specs.hpp"
 #include "regions/region.hpp"
 #include "regions/region_key.hpp"
 #include "protocol/protocol.hpp"
@@ -14,14 +15,13 @@
 namespace dpm {
 namespace {
 
-std::string pointText(const Vec3& x) {
-  return "(" + formatNumber(x.x()) + ", " + formatNumber(x.y()) + ", " + formatNumber(x.z()) + ")";
-}
-
 class WallSwitch final : public Action {
  public:
   WallSwitch(std::size_t wall, bool on) : wall_(wall), on_(on) {}
-  void apply(Simulation& s) const override { s.setWallEnabled(wall_, on_); }
+  std::size_t apply(Simulation& s) const override {
+    s.setWallEnabled(wall_, on_);
+    return 0;
+  }
   std::string describe() const override { return std::string(on_ ? "enable" : "disable") + " walls[" + std::to_string(wall_) + "]"; }
 
  private:
@@ -32,13 +32,14 @@ class WallSwitch final : public Action {
 class RemoveParticles final : public Action {
  public:
   explicit RemoveParticles(std::unique_ptr<Region> region) : region_(std::move(region)) {}
-  void apply(Simulation& s) const override {
+  std::size_t apply(Simulation& s) const override {
     const std::size_t n = s.removeFreeParticles([this](const Vec3& x) { return region_->contains(x); });
     fmt::print("  removed {} particles\n", n);
+    return n;
   }
   std::string describe() const override {
     const Box b = region_->bounds();
-    return "remove the free particles in the region within " + pointText(b.min) + " to " + pointText(b.max) + " m";
+    return "remove the free particles in the region within " + formatVector(b.min) + " to " + formatVector(b.max) + " m";
   }
 
  private:
@@ -48,20 +49,15 @@ class RemoveParticles final : public Action {
 class SetGravity final : public Action {
  public:
   explicit SetGravity(const Vec3& g) : g_(g) {}
-  void apply(Simulation& s) const override { s.setGravity(g_); }
-  std::string describe() const override { return "gravity " + pointText(g_) + " m/s^2"; }
+  std::size_t apply(Simulation& s) const override {
+    s.setGravity(g_);
+    return 0;
+  }
+  std::string describe() const override { return "gravity " + formatVector(g_) + " m/s^2"; }
 
  private:
   Vec3 g_;
 };
-
-std::size_t wallIndex(const Params& p, const BuildContext& c) {
-  const auto wall = static_cast<std::size_t>(p.integer("wall"));
-  if (wall >= c.wallCount)
-    throw CaseError(p.whereOf("wall"), "there is no wall " + std::to_string(wall) + ": the case has " +
-                                           std::to_string(c.wallCount) + " walls (indices from 0)");
-  return wall;
-}
 
 }  // namespace
 
@@ -71,9 +67,9 @@ void registerActions(Catalog& catalog) {
     Spec s(on ? "enable_wall" : "disable_wall",
            on ? "the wall acts on particles again (and is drawn)" : "the wall stops acting on particles (a gate opens); "
                                                                     "it goes on moving, and is no longer drawn");
-    s.integer("wall", "the wall's index in 'walls' (from 0)").in(Range::nonNegative());
+    declareWallIndex(s);
     Factory<Action>::add(catalog, "action", std::move(s), [on](const Params& p, BuildContext& c) {
-      return std::make_unique<WallSwitch>(wallIndex(p, c), on);
+      return std::make_unique<WallSwitch>(c.wallIndex(p), on);
     });
   }
   {

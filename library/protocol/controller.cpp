@@ -7,6 +7,7 @@
 #include "engine/build_context.hpp"
 #include "engine/simulation.hpp"
 #include "io/binary_stream.hpp"
+#include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
@@ -58,13 +59,10 @@ class WallVelocity final : public Actuator {
 void registerActuators(Catalog& catalog) {
   catalog.kind("actuator", "what a controller drives");
   Spec s("wall_velocity", "the velocity of a wall along a direction, added to its prescribed motion (a servo lid)");
-  s.integer("wall", "the wall's index in 'walls' (from 0)").in(Range::nonNegative());
+  declareWallIndex(s);
   s.vector("direction", Dimension::none(), "the direction of the controlled velocity (normalised)");
   Factory<Actuator>::add(catalog, "actuator", std::move(s), [](const Params& p, BuildContext& c) -> std::unique_ptr<Actuator> {
-    const auto wall = static_cast<std::size_t>(p.integer("wall"));
-    if (wall >= c.wallCount)
-      throw CaseError(p.whereOf("wall"), "there is no wall " + std::to_string(wall) + ": the case has " +
-                                             std::to_string(c.wallCount) + " walls (indices from 0)");
+    const std::size_t wall = c.wallIndex(p);
     if (!(p.vector("direction").norm() > 0)) throw CaseError(p.whereOf("direction"), "the direction must not be zero");
     return std::make_unique<WallVelocity>(wall, p.vector("direction").normalized());
   });

@@ -10,18 +10,19 @@
 #include "regions/region.hpp"
 #include "regions/region_key.hpp"
 #include "protocol/measurement.hpp"
+#include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
 namespace {
 
-// Which particles a measurement counts: by species (all if none are named) and, optionally, inside a box.
+// Which particles a measurement counts: by species (all if none are named) and, optionally, inside a region.
 class Selection {
  public:
-  Selection(const Params& p, BuildContext& context, bool hasRegion) {
+  Selection(const Params& p, BuildContext& context) {
     if (p.has("species"))
       for (const auto& name : p.strings("species")) species_.push_back(context.species.index(name));
-    if (hasRegion && p.has("region")) region_ = std::shared_ptr<const Region>(makeRegion(p.section("region"), context));
+    if (p.has("region")) region_ = makeRegion(p.section("region"), context);
   }
   template <class Visit>
   void forEach(const Simulation& s, Visit&& visit) const {
@@ -35,14 +36,14 @@ class Selection {
 
  private:
   std::vector<int> species_;
-  std::shared_ptr<const Region> region_;
+  std::unique_ptr<const Region> region_;
 };
 
 int axisOf(const Params& p) { return p.string("component")[0] - 'x'; }
 
 class KineticEnergy final : public Measurement {
  public:
-  KineticEnergy(const Params& p, BuildContext& c) : selection_(p, c, true) {}
+  KineticEnergy(const Params& p, BuildContext& c) : selection_(p, c) {}
   double value(const Simulation& s) const override {
     const auto& p = s.particles();
     double e = 0;
@@ -59,7 +60,7 @@ class KineticEnergy final : public Measurement {
 
 class Count final : public Measurement {
  public:
-  Count(const Params& p, BuildContext& c, bool mass) : selection_(p, c, true), mass_(mass) {}
+  Count(const Params& p, BuildContext& c, bool mass) : selection_(p, c), mass_(mass) {}
   double value(const Simulation& s) const override {
     double total = 0;
     selection_.forEach(s, [&](std::size_t i) { total += mass_ ? s.particles().mass(i) : 1.0; });
@@ -74,7 +75,7 @@ class Count final : public Measurement {
 
 class CentreOfMass final : public Measurement {
  public:
-  CentreOfMass(const Params& p, BuildContext& c) : selection_(p, c, true), axis_(axisOf(p)) {}
+  CentreOfMass(const Params& p, BuildContext& c) : selection_(p, c), axis_(axisOf(p)) {}
   double value(const Simulation& s) const override {
     const auto& p = s.particles();
     double moment = 0, mass = 0;
@@ -94,7 +95,7 @@ class CentreOfMass final : public Measurement {
 // The front of a flow: the largest coordinate along an axis of any selected particle's centre.
 class LargestPosition final : public Measurement {
  public:
-  LargestPosition(const Params& p, BuildContext& c) : selection_(p, c, true), axis_(axisOf(p)) {}
+  LargestPosition(const Params& p, BuildContext& c) : selection_(p, c), axis_(axisOf(p)) {}
   double value(const Simulation& s) const override {
     double largest = -std::numeric_limits<double>::infinity();
     selection_.forEach(s, [&](std::size_t i) { largest = std::max(largest, s.particles().position[i][axis_]); });
@@ -124,9 +125,9 @@ class WallLoad final : public Measurement {
   bool torque_;
 };
 
-void declareSelection(Spec& s, bool region) {
+void declareSelection(Spec& s) {
   s.references("species", "species", "only particles of these species (default: every free particle)").optional();
-  if (region) regionKey(s, "region", "only particles whose centre is in this region (default: all)").optional();
+  regionKey(s, "region", "only particles whose centre is in this region (default: all)").optional();
 }
 
 void declareName(Spec& s) {
@@ -142,7 +143,7 @@ void registerMeasurements(Catalog& catalog) {
   {
     Spec s("kinetic_energy", "kinetic energy (translational + rotational) of the free particles selected, J");
     declareName(s);
-    declareSelection(s, true);
+    declareSelection(s);
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
       return std::make_unique<KineticEnergy>(p, c);
     });
@@ -150,7 +151,7 @@ void registerMeasurements(Catalog& catalog) {
   {
     Spec s("count", "how many free particles are selected (in a box: a fill level, what is left in a silo)");
     declareName(s);
-    declareSelection(s, true);
+    declareSelection(s);
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
       return std::make_unique<Count>(p, c, false);
     });
@@ -158,7 +159,7 @@ void registerMeasurements(Catalog& catalog) {
   {
     Spec s("mass", "the mass of the free particles selected, kg");
     declareName(s);
-    declareSelection(s, true);
+    declareSelection(s);
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
       return std::make_unique<Count>(p, c, true);
     });
@@ -166,7 +167,7 @@ void registerMeasurements(Catalog& catalog) {
   {
     Spec s("centre_of_mass", "one coordinate of the centre of mass of the free particles selected, m (NaN if none)");
     declareName(s);
-    declareSelection(s, true);
+    declareSelection(s);
     declareComponent(s);
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
       return std::make_unique<CentreOfMass>(p, c);
@@ -175,7 +176,7 @@ void registerMeasurements(Catalog& catalog) {
   {
     Spec s("largest_position", "the largest coordinate of any selected particle's centre (the front of a flow), m");
     declareName(s);
-    declareSelection(s, true);
+    declareSelection(s);
     declareComponent(s);
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
       return std::make_unique<LargestPosition>(p, c);
@@ -187,14 +188,10 @@ void registerMeasurements(Catalog& catalog) {
                     "point (a drum's driving torque), N m"
                   : "one component of the force the particles exerted on a wall in the last step, N");
     declareName(s);
-    s.integer("wall", "the wall's index in 'walls' (from 0)").in(Range::nonNegative());
+    declareWallIndex(s);
     declareComponent(s);
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [torque](const Params& p, BuildContext& c) {
-      const auto wall = static_cast<std::size_t>(p.integer("wall"));
-      if (wall >= c.wallCount)
-        throw CaseError(p.whereOf("wall"), "there is no wall " + std::to_string(wall) + ": the case has " +
-                                               std::to_string(c.wallCount) + " walls (indices from 0)");
-      return std::make_unique<WallLoad>(p, wall, torque);
+      return std::make_unique<WallLoad>(p, c.wallIndex(p), torque);
     });
   }
 }

@@ -36,8 +36,7 @@ void Protocol::afterStep(Simulation& s) {
       e.armed = !holds;  // a repeating event fires again only after its condition was false
     } else {
       // Half a step of slack, as outputs' time triggers: round-off in t never skips or doubles it.
-      now = s.time() >= e.at - 0.5 * s.settings().timeStep;
-      if (now && e.repeat) e.repeat = false;  // a time fires once
+      now = s.time() >= e.at - 0.5 * s.settings().timeStep;  // fires once: 'repeat' needs a condition
     }
     if (!now) continue;
     ++e.fired;
@@ -48,10 +47,12 @@ void Protocol::afterStep(Simulation& s) {
   }
 }
 
-void Protocol::applyPending(Simulation& s) {
+std::size_t Protocol::applyPending(Simulation& s) {
+  std::size_t removed = 0;
   for (const std::uint32_t k : pending_)
-    for (const auto& a : events_[k].actions) a->apply(s);
+    for (const auto& a : events_[k].actions) removed += a->apply(s);
   pending_.clear();
+  return removed;
 }
 
 void Protocol::saveState(BinaryWriter& out) const {

@@ -25,7 +25,8 @@ class Simulation;
 class Action {
  public:
   virtual ~Action() = default;
-  virtual void apply(Simulation& s) const = 0;
+  // Returns how many particles it removed (they are counted where the run's particles change).
+  virtual std::size_t apply(Simulation& s) const = 0;
   virtual std::string describe() const = 0;
 };
 
@@ -57,8 +58,9 @@ class Protocol {
   // outputs act from the next step on.
   void afterStep(Simulation& s);
   bool hasPending() const { return !pending_.empty(); }
-  // In the next step, where particles may change: applies the pending actions in firing order.
-  void applyPending(Simulation& s);
+  // In the next step, where particles may change: applies the pending actions in firing order; returns how many
+  // particles they removed.
+  std::size_t applyPending(Simulation& s);
 
   void saveState(BinaryWriter& out) const;
   void restoreState(BinaryReader& in);

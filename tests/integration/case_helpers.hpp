@@ -7,6 +7,7 @@
 #include "../scratch_folder.hpp"
 #include "case/load_case.hpp"
 #include "engine/build_run.hpp"
+#include "io/binary_stream.hpp"
 
 namespace dpm::test {
 
@@ -19,6 +20,16 @@ inline RunPlan planFromYaml(const std::string& name, const std::string& yaml, co
   const auto file = folder.path() / (name + ".yaml");
   std::ofstream(file) << yaml;
   return buildRun(loadCase(file.string()), limits);
+}
+
+// The simulation's checkpoint state once it has run to `steps` (from wherever it is): restart tests compare
+// these bytes between a straight run and one restored from an earlier state.
+inline std::string stateAfter(Simulation& sim, long steps) {
+  sim.ensureForces();
+  while (sim.steps() < steps) sim.step();
+  BinaryWriter out;
+  sim.saveState(out);
+  return out.bytes();
 }
 
 // The contacts a wall reports for a sphere centre x within `range` (world frame).

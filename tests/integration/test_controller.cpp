@@ -44,22 +44,15 @@ TEST(Controller, AServoLidHoldsItsTargetForce) {
 
 TEST(Controller, ACheckpointWhileTheLidMovesContinuesBitForBit) {
   const std::string yaml = servoCase();
-  auto stateAt = [](Simulation& s, long steps) {
-    s.ensureForces();
-    while (s.steps() < steps) s.step();
-    BinaryWriter out;
-    s.saveState(out);
-    return out.bytes();
-  };
   RunPlan straight = test::planFromYaml("servo_restart", yaml);
-  const std::string end = stateAt(*straight.simulation, 6000);
+  const std::string end = test::stateAfter(*straight.simulation, 6000);
   RunPlan first = test::planFromYaml("servo_restart", yaml);
-  const std::string middle = stateAt(*first.simulation, 3000);
+  const std::string middle = test::stateAfter(*first.simulation, 3000);
   ASSERT_NE(first.simulation->walls()[1]->velocity().z(), 0.0);
   RunPlan second = test::planFromYaml("servo_restart", yaml);
   BinaryReader in(middle, "state");
   second.simulation->restoreState(in);
-  EXPECT_TRUE(stateAt(*second.simulation, 6000) == end);
+  EXPECT_TRUE(test::stateAfter(*second.simulation, 6000) == end);
 }
 
 TEST(Controller, BadControllersAreNamed) {

@@ -54,18 +54,15 @@ TEST(Events, AConditionOnAMeasurementFiresWhenItFirstHolds) {
   // E_kin = m (g k dt)^2 / 2 passes 1e-6 J at the first step k with k > sqrt(2e-6 / m) / (g dt).
   const double mass = 2500 * 4.0 / 3.0 * M_PI * 1e-9;
   const long first = static_cast<long>(std::floor(std::sqrt(2e-6 / mass) / (kG * kDt))) + 1;
-  RunPlan plan = test::planFromYaml(
-      "event_when", fallCase("measurements:\n  - {name: ke, type: kinetic_energy}\n"
-                             "events:\n  - {name: cut, when: \"ke > 1e-6\", actions: [{type: remove_particles, "
-                             "region: {min: [-1, -1, -1], max: [1, 1, 1]}}]}\n"));
+  const std::string yaml = fallCase("measurements:\n  - {name: ke, type: kinetic_energy}\n"
+                                    "events:\n  - {name: cut, when: \"ke > 1e-6\", actions: [{type: remove_particles, "
+                                    "region: {min: [-1, -1, -1], max: [1, 1, 1]}}]}\n");
+  RunPlan plan = test::planFromYaml("event_when", yaml);
   Simulation& s = *plan.simulation;
   stepTo(s, first);
   EXPECT_EQ(s.particles().owned(), 1u);  // fired now, acts in the next step
   EXPECT_EQ(s.protocol()->events()[0].fired, 1);
-  RunPlan again = test::planFromYaml("event_when", fallCase("measurements:\n  - {name: ke, type: kinetic_energy}\n"
-                                                             "events:\n  - {name: cut, when: \"ke > 1e-6\", actions: "
-                                                             "[{type: remove_particles, region: {min: [-1, -1, -1], "
-                                                             "max: [1, 1, 1]}}]}\n"));
+  RunPlan again = test::planFromYaml("event_when", yaml);
   stepTo(*again.simulation, first - 1);
   EXPECT_EQ(again.simulation->protocol()->events()[0].fired, 0) << "fired a step early";
   stepTo(s, first + 1);
@@ -112,21 +109,15 @@ TEST(Events, APendingEventSurvivesACheckpointBitForBit) {
       "measurements:\n  - {name: zc, type: centre_of_mass, component: z}\n"
       "events:\n  - {name: float, at: 0.01 s, actions: [{type: set_gravity, gravity: [0, 0, 20]}]}\n"
       "  - {name: again, when: \"zc > 0.4999\", repeat: true, check_every: 10, actions: [{type: set_gravity, gravity: [0, 0, -9.81]}]}\n");
-  auto stateAt = [](Simulation& s, long steps) {
-    stepTo(s, steps);
-    BinaryWriter out;
-    s.saveState(out);
-    return out.bytes();
-  };
   RunPlan straight = test::planFromYaml("event_restart", yaml);
-  const std::string at400 = stateAt(*straight.simulation, 400);
+  const std::string at400 = test::stateAfter(*straight.simulation, 400);
   RunPlan first = test::planFromYaml("event_restart", yaml);
-  const std::string at100 = stateAt(*first.simulation, 100);
+  const std::string at100 = test::stateAfter(*first.simulation, 100);
   ASSERT_TRUE(first.simulation->protocol()->hasPending());
   RunPlan second = test::planFromYaml("event_restart", yaml);
   BinaryReader in(at100, "state");
   second.simulation->restoreState(in);
-  EXPECT_TRUE(stateAt(*second.simulation, 400) == at400);
+  EXPECT_TRUE(test::stateAfter(*second.simulation, 400) == at400);
   EXPECT_GT(straight.simulation->protocol()->events()[1].fired, 1) << "the repeating event should fire again";
 }
 

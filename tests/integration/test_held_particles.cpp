@@ -180,21 +180,14 @@ TEST(HeldParticles, TheAuditedEnergyBalanceClosesWithTheBeltsWork) {
 TEST(HeldParticles, ACheckpointContinuesBitForBit) {
   const std::string yaml =
       beltCase("{type: conveyor, species: base, direction: [1, 0, 0], speed: \"0.05*min(t/0.05, 1)\", wrap: [0, 0.016]}");
-  auto stateAfter = [](Simulation& sim, long steps) {
-    sim.ensureForces();
-    while (sim.steps() < steps) sim.step();
-    BinaryWriter out;
-    sim.saveState(out);
-    return out.bytes();
-  };
   RunPlan straight = test::planFromYaml("held_restart", yaml);
-  const std::string twoN = stateAfter(*straight.simulation, 20000);
+  const std::string twoN = test::stateAfter(*straight.simulation, 20000);
   RunPlan first = test::planFromYaml("held_restart", yaml);
-  const std::string atN = stateAfter(*first.simulation, 10000);
+  const std::string atN = test::stateAfter(*first.simulation, 10000);
   RunPlan second = test::planFromYaml("held_restart", yaml);
   BinaryReader in(atN, "state");
   second.simulation->restoreState(in);
-  EXPECT_TRUE(stateAfter(*second.simulation, 20000) == twoN);
+  EXPECT_TRUE(test::stateAfter(*second.simulation, 20000) == twoN);
 }
 
 TEST(HeldParticles, HeldParticlesMayOverlapEachOtherButNotFreeOnes) {

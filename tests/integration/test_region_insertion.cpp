@@ -7,6 +7,7 @@
 #include <functional>
 #include <numbers>
 
+#include "../mean_radius_cubed.hpp"
 #include "case_helpers.hpp"
 
 using namespace dpm;
@@ -142,28 +143,16 @@ TEST(RegionInsertion, RegionsThatCannotHoldTheParticlesAreRefused) {
 
 namespace {
 
-// E[r^3] by Simpson's rule on the density `pdf` (unnormalised) over [lo, hi]: a reference independent of the
-// closed forms in the code.
-double meanCubed(const std::function<double(double)>& pdf, double lo, double hi) {
-  constexpr int n = 20000;
-  const double h = (hi - lo) / n;
-  double mass = 0, third = 0;
-  for (int k = 0; k <= n; ++k) {
-    const double r = lo + k * h, w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
-    mass += w * pdf(r);
-    third += w * pdf(r) * r * r * r;
-  }
-  return third / mass;
-}
+using test::meanRadiusCubed;
 
 // E[r^3] of each size distribution the tests use, by Simpson's rule on its (truncated) density.
-double uniformCubed(double a, double b) { return meanCubed([](double) { return 1.0; }, a, b); }
+double uniformCubed(double a, double b) { return meanRadiusCubed([](double) { return 1.0; }, a, b); }
 double normalCubed(double mean, double sd) {
-  return meanCubed([&](double r) { return std::exp(-0.5 * std::pow((r - mean) / sd, 2)); }, mean - 3 * sd, mean + 3 * sd);
+  return meanRadiusCubed([&](double r) { return std::exp(-0.5 * std::pow((r - mean) / sd, 2)); }, mean - 3 * sd, mean + 3 * sd);
 }
 double logNormalCubed(double median, double sigma) {
   const double mu = std::log(median);
-  return meanCubed([&](double r) { return std::exp(-0.5 * std::pow((std::log(r) - mu) / sigma, 2)) / r; },
+  return meanRadiusCubed([&](double r) { return std::exp(-0.5 * std::pow((std::log(r) - mu) / sigma, 2)) / r; },
                    std::exp(mu - 3 * sigma), std::exp(mu + 3 * sigma));
 }
 

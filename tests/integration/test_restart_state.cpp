@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "case/load_case.hpp"
+#include "case_helpers.hpp"
 #include "engine/build_run.hpp"
 #include "io/binary_stream.hpp"
 
@@ -13,13 +14,7 @@ namespace {
 
 const std::string kCase = std::string(DPM_SOURCE_DIR) + "/tests/cli/cases/restart_mix.yaml";
 
-std::string stateAfter(Simulation& sim, long steps) {
-  sim.ensureForces();
-  while (sim.steps() < steps) sim.step();
-  BinaryWriter out;
-  sim.saveState(out);
-  return out.bytes();
-}
+using test::stateAfter;
 
 TEST(RestartState, SaveRestoreContinueIsBitIdentical) {
   constexpr long n = 1500;

@@ -16,11 +16,13 @@
 #include <set>
 
 #include "case_helpers.hpp"
+#include "vtk_files.hpp"
 #include "engine/run_loop.hpp"
 #include "packing_case.hpp"
 
 using namespace dpm;
 namespace fs = std::filesystem;
+using dpm::test::readPolyData;
 
 namespace {
 
@@ -47,14 +49,6 @@ Particles readParticles(const fs::path& file) {
     p.coordination.push_back(static_cast<int>(coordination->GetTuple1(k)));
   }
   return p;
-}
-
-vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& file) {
-  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
-  return data;
 }
 
 // Contacts of the packing's box, found by testing every pair and every wall: no neighbour search, no

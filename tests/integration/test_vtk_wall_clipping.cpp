@@ -14,32 +14,15 @@
 #include <sstream>
 
 #include "case_helpers.hpp"
+#include "vtk_files.hpp"
 #include "engine/run_loop.hpp"
 
 using namespace dpm;
 namespace fs = std::filesystem;
+using dpm::test::pvdEntries;
+using dpm::test::readPolyData;
 
 namespace {
-
-std::vector<std::pair<double, std::string>> pvdEntries(const fs::path& pvd) {
-  std::ifstream in(pvd);
-  std::stringstream s;
-  s << in.rdbuf();
-  const std::string text = s.str();
-  std::vector<std::pair<double, std::string>> entries;
-  const std::regex dataset(R"re(<DataSet timestep="([^"]+)"[^>]*file="([^"]+)")re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator(); ++it)
-    entries.emplace_back(std::stod((*it)[1]), (*it)[2]);
-  return entries;
-}
-
-vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& file) {
-  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
-  return data;
-}
 
 // Area of the cells of wall `wall` (Newell's formula per polygon) and whether every point lies in the box.
 struct Drawn {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <random>
 
+#include "../mean_radius_cubed.hpp"
 #include "core/diagnostics.hpp"
 #include "engine/build_context.hpp"
 #include "insertion/size_distribution.hpp"
@@ -31,19 +32,7 @@ std::unique_ptr<SizeDistribution> distribution(const std::string& yaml) {
   return Factory<SizeDistribution>::make(p.section("radius"), context);
 }
 
-// E[r^3] of the density `pdf` (unnormalised) on [lo, hi], Simpson's rule with 20,000 intervals (relative
-// error far below 1e-9 for these smooth densities).
-double simpsonCubed(const std::function<double(double)>& pdf, double lo, double hi) {
-  constexpr int n = 20000;
-  const double h = (hi - lo) / n;
-  double mass = 0, third = 0;
-  for (int k = 0; k <= n; ++k) {
-    const double r = lo + k * h, w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
-    mass += w * pdf(r);
-    third += w * pdf(r) * r * r * r;
-  }
-  return third / mass;
-}
+using test::meanRadiusCubed;
 
 }  // namespace
 
@@ -55,16 +44,16 @@ TEST(SizeDistribution, MeanRadiusCubedMatchesQuadratureAndDraws) {
   };
   const std::vector<Case> cases{
       {"2", 8},
-      {"{type: uniform, min: 0.5, max: 1.5}", simpsonCubed([](double) { return 1.0; }, 0.5, 1.5)},
+      {"{type: uniform, min: 0.5, max: 1.5}", meanRadiusCubed([](double) { return 1.0; }, 0.5, 1.5)},
       {"{type: uniform, min: 1, max: 1}", 1},
       // Cut at mean - 3 sd on the left but at 1e-3 mean never: symmetric.
       {"{type: normal, mean: 1, std: 0.2}",
-       simpsonCubed([](double r) { return std::exp(-0.5 * std::pow((r - 1) / 0.2, 2)); }, 0.4, 1.6)},
+       meanRadiusCubed([](double r) { return std::exp(-0.5 * std::pow((r - 1) / 0.2, 2)); }, 0.4, 1.6)},
       // Cut at 1e-3 mean on the left (mean - 3 sd would be negative): asymmetric, every moment term counts.
       {"{type: normal, mean: 1, std: 0.5}",
-       simpsonCubed([](double r) { return std::exp(-0.5 * std::pow((r - 1) / 0.5, 2)); }, 1e-3, 2.5)},
+       meanRadiusCubed([](double r) { return std::exp(-0.5 * std::pow((r - 1) / 0.5, 2)); }, 1e-3, 2.5)},
       {"{type: log_normal, median: 1, sigma: 0.3}",
-       simpsonCubed([&](double r) { return std::exp(-0.5 * std::pow((std::log(r) - mu) / sigma, 2)) / r; },
+       meanRadiusCubed([&](double r) { return std::exp(-0.5 * std::pow((std::log(r) - mu) / sigma, 2)) / r; },
                     std::exp(mu - 3 * sigma), std::exp(mu + 3 * sigma))},
       {"{type: discrete, values: [1, 2], weights: [3, 1]}", (3 * 1 + 1 * 8) / 4.0},
   };
