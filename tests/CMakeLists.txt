@@ -140,7 +140,7 @@ set_tests_properties(${dpm_python_tests} PROPERTIES LABELS "cli" TIMEOUT 300)
 add_test(NAME repository_stands_alone COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_standalone.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(repository_stands_alone PROPERTIES LABELS "cli" TIMEOUT 60)
 
-# The example scenes of cases/ (drum, drum with lifters, hopper, chute, shear cell) at reduced length
+# The example scenes of cases/ (drum, drum with lifters, hopper, chute, shear cell, fingering) at reduced length
 # (--steps): they build, stop cleanly and keep every particle they insert (their full runs: README, 'Cases').
 add_test(NAME examples_short
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_examples.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})

@@ -21,7 +21,7 @@ ROOT = pathlib.Path(sys.argv[2]).resolve()
 # The examples and their step counts: enough steps for the lattices to start falling and touching (a few
 # hundred neighbour-list rebuilds' worth of motion is not needed: the first contacts are what goes wrong).
 EXAMPLES = {"drum.yaml": 400, "drum_lifters.yaml": 400, "hopper.yaml": 400, "chute.yaml": 400,
-            "shear_cell.yaml": 400}
+            "shear_cell.yaml": 400, "fingering.yaml": 400}
 UNITS = {"m": 1.0, "mm": 1e-3}
 
 
