@@ -28,10 +28,18 @@
 # reach) on a plane wall at z = 0 that catches what sinks into its holes. Grains that leave x = 22 are deleted.
 #
 # Size and cost: REDUCED. W = 8 across, a reservoir 3 long (settled depth ~1.4 = 7 d_L), a runout of 22,
-# t = 42 (35 after the release): 15,500 free + 2,900 held grains, 42,000 steps. COST_LINE
+# t = 42 (35 after the release): 15,500 free + 2,900 held grains, 42,000 steps, 7.7e8 particle-steps. Measured
+# here (2 shared cores, `time`): 11 min 21 s wall, 9 min 45 s CPU, 1.14e6 particle-steps/s (the contacts
+# with rolling resistance take the general contact kernel; the same scene without it runs at ~2.4e6).
+# What it shows at this size: strong segregation, a front of large grains, and an avalanche that comes nearly
+# to rest by t = 42 (kinetic energy down 20-fold from its peak) with a front that stays straight: std(x_f)
+# ~2 d_L, the roughness of any front of grains this size, and no fingers (validation/README.md, 'fingering').
 # The full size of the source (application S5 of the design notes): W = 20, L = 60, a released volume of 200
 # through a Maser, T = 250: ~1.6e5 free + 3e4 held grains, 2.5e5 steps, ~4e10 particle-steps:
-# FULL_COST_LINE
+# ~9.5 hours on one core here at the rate above (the design notes' 40 minutes assumed 2e7 particle-steps/s).
+# A gate-release run of that size: a reservoir of solid volume 200 (1.55e5 grains) behind the gate, W = 20,
+# L = 60, T = 250: the same count and cost. The design notes' intermediate size (W = 10, L = 40, volume 75,
+# T = 100: 5.8e4 grains, 1e5 steps): ~1.4 h.
 # To run it: `dpmapp run cases/fingering.yaml`; the controls of the check (no rolling resistance with
 # tan 60 deg sliding friction; monodisperse small, large): `python validation/checks/fingering.py write DIR`.
 simulation:
@@ -41,6 +49,9 @@ simulation:
   domain: {min: [-3.3, 0, -0.3], max: [22, 8, 6]}
   gravity: [0, 0, -0.2]               # filling: weak and vertical (see the header); the event fill_done tilts it
   outside_domain: delete
+  max_overlap: 0.75                   # the negative control (no rolling resistance) reaches 50% of a radius in
+                                      # the dam break (t_c = 0.05 is soft); the limit only stops a run, so it
+                                      # changes no result of a run that stays below it
   seed: 5
 
 species:

@@ -16,7 +16,10 @@ other grains of its bin less than 2 d_L behind it (single grains that roll or bo
 the rough base are not its front; the rule was fixed before the controls were run). The raw largest x per bin
 is reported too.
 A finger is a local maximum of x_f(y) (periodic, smoothed over 3 bins) whose prominence, its height above the
-higher of the two minima that separate it from a higher maximum, is at least 2 d_L.
+higher of the two minima that separate it from a higher maximum, is at least 5 d_L, the amplitude the paper's
+criterion asks for. (A first choice, 2 d_L, counted the bin-to-bin roughness of a front that is straight on
+the scale of the width: 2 "fingers" in the reduced rolling run, whose std(x_f) is 2 d_L, about the roughness of
+any front of grains this size at this bin width. Raising it makes criterion 1 harder, not easier, to pass.)
 
 Re-plotting only: `python validation/checks/fingering.py analyse DIR` reads DIR/<label>_out run folders
 made from the cases `python validation/checks/fingering.py write DIR` writes (the same dicts run() runs)
@@ -38,7 +41,7 @@ D_L = 0.2                 # mean diameter of the large species (r_L = 0.1 +- 20%
 BIN = 2 * D_L             # y-bin width of the front line
 GAP = 2 * D_L             # the front of a bin is the leading grain with CLUSTER - 1 others of the bin within
 CLUSTER = 3               # GAP behind it: the flowing body, not single grains rolling ahead of it
-PROMINENCE = 2 * D_L      # a finger stands at least this far out of the front on both sides
+PROMINENCE = 5 * D_L      # a finger stands at least this far out of the front on both sides (see the docstring)
 LABELS = ["rolling", "sliding_tan60", "mono_small", "mono_large"]
 TITLES = {"rolling": "bidisperse, rolling resistance (the case)",
           "sliding_tan60": "negative control: mu_r = 0, mu_L = tan 60",
@@ -162,27 +165,25 @@ def analyse(folder, width):
     return {"series": series, "front": front, "raw": raw, "last": (t, x, y, z, r, sp), "names": names}
 
 
-def evaluate(results, expect, width):
-    """The criteria, on the last snapshot of each run. expect(quantity, measured, expected, abs_tol, source)."""
-    amp = {k: v["series"][-1][1] for k, v in results.items()}
+def evaluate(results, record):
+    """The criteria, on the last snapshot of each run. record(quantity, measured, bound, tolerance text, passed,
+    source): one-sided bounds, written into the summary as the bound and '>= 2', '< 5' etc."""
+    amp = {k: v["series"][-1][1] / D_L for k, v in results.items()}  # in d_L
     n_f = {k: v["series"][-1][3] for k, v in results.items()}
-    paper = "Weinhart et al. 2017 §2.5"
-    # 1. fingers with rolling resistance. Stated as expected value +- tolerance so that the harness's
-    # |measured - expected| <= tol reads as a one-sided bound: measured >= lower.
-    expect("rolling: fingers across the width (>= 2)", n_f["rolling"], 1e6, 1e6 - 2, paper)
-    expect("rolling: amplitude std(x_f) / d_L (> 5)", amp["rolling"] / D_L, 1e6, 1e6 - 5, paper)
-    # 2. the negative control: straighter (either bound is the paper's "no, or much weaker, fingers").
+    paper = "Weinhart et al. 2017 §2.5; S5 criteria"
+    # 1. fingers with rolling resistance
+    record("rolling: fingers across the width", n_f["rolling"], 2, ">= 2", n_f["rolling"] >= 2, paper)
+    record("rolling: amplitude std(x_f) / d_L", amp["rolling"], 5, "> 5", amp["rolling"] > 5, paper)
+    # 2. the negative control: straighter (either bound is the paper's "no, or much weaker, fingers")
     ratio = amp["sliding_tan60"] / amp["rolling"] if amp["rolling"] > 0 else float("inf")
-    weaker = ratio < 1 / 3 or amp["sliding_tan60"] < 2 * D_L
-    expect("negative control: amplitude / rolling amplitude (< 1/3, or amplitude < 2 d_L)",
-           ratio if not (amp["sliding_tan60"] < 2 * D_L) else 0.0, 0.0, 1 / 3,
-           paper + ("" if weaker else " (fails)"))
-    expect("negative control: amplitude / d_L (reported; < 2 passes criterion 2 by itself)",
-           amp["sliding_tan60"] / D_L, amp["sliding_tan60"] / D_L, 0.0, "report")
-    # 3. monodisperse controls: straight fronts.
+    record("negative control: amplitude / d_L (< 2, or the ratio below < 1/3)", amp["sliding_tan60"], 2, "< 2",
+           amp["sliding_tan60"] < 2 or ratio < 1 / 3, paper)
+    record("negative control: amplitude / rolling case's amplitude", ratio, 1 / 3, "< 1/3 (or the line above)",
+           amp["sliding_tan60"] < 2 or ratio < 1 / 3, paper)
+    # 3. monodisperse controls: straight fronts
     for label in ("mono_small", "mono_large"):
-        expect(f"{label}: amplitude / d_L (< 2: no fingers)", amp[label] / D_L, 0.0, 2.0, paper)
-        expect(f"{label}: fingers (reported)", n_f[label], n_f[label], 0.0, "report")
+        record(f"{label}: amplitude / d_L (no fingers)", amp[label], 2, "< 2", amp[label] < 2, paper)
+        record(f"{label}: fingers", n_f[label], 0, "= 0", n_f[label] == 0, paper)
     return amp, n_f
 
 
@@ -244,7 +245,7 @@ def run(ctx):
     results = {}
     for label in LABELS:
         results[label] = analyse(ctx.case(cases[label], label), width)
-    report(results, width, lambda q, m, e, tol, src: ctx.expect(q, m, e, abs_tol=tol, source=src))
+    report(results, lambda *row: ctx.results.append(row))
 
     def factory():
         import matplotlib
@@ -267,8 +268,8 @@ def table(results):
     return "\n".join(rows)
 
 
-def report(results, width, expect):
-    amp, n_f = evaluate(results, expect, width)
+def report(results, record):
+    amp, n_f = evaluate(results, record)
     print(table(results))
     for label, v in results.items():
         print(f"  {label}: amplitude / d_L over time:",
@@ -288,8 +289,8 @@ if __name__ == "__main__":
         results = {label: analyse(folder / f"{label}_out", width) for label in only
                    if (folder / f"{label}_out" / "particles.h5").exists()}
         if set(LABELS) <= set(results):
-            report(results, width, lambda q, m, e, tol, src: print(
-                f"  {'PASS' if abs(m - e) <= tol else 'FAIL'} {q}: {m:.4g}"))
+            report(results, lambda q, m, bound, tol, passed, src: print(
+                f"  {'PASS' if passed else 'FAIL'} {q}: {m:.4g} ({tol})"))
         else:
             print(table(results))
             for label, v in results.items():
