@@ -8,7 +8,7 @@
      < 2 d_L;
   3. monodisperse controls of each species give no fingers: a straight front, amplitude < 2 d_L.
 The base scene is cases/fingering.yaml (its header: parameters, sources, size and cost); the controls are
-built from it here (variants()). About 25 minutes for the four runs on one loaded core: long tier.
+built from it here (variants()). About 30 minutes for the four runs on one loaded core (measured: 11.3, 8.4, 9.1, 2.2 min): long tier.
 
 The front line x_f(y): the free particles (not the held base) are binned in y (periodic) in bins of width
 2 d_L; x_f is the largest x of the *flowing body* in each bin: the largest x of a grain that has at least two
@@ -254,7 +254,17 @@ def run(ctx):
         ctx.figure = plt.figure(figsize=(14, 11))
         return ctx.figure
     plot(factory, results, width)
-    ctx.markdown = table(results)
+    last = results["rolling"]["series"][-1]
+    no_fingers = last[3] < 2 or last[1] <= 5 * D_L
+    ctx.markdown = table(results) + (NOTE if no_fingers else "")
+
+
+NOTE = """
+
+(Written when the rolling case fails criterion 1.) The rolling case formed no fingers: with none, the controls
+do not test the paper's finding, and their amplitudes measure the grain-scale roughness of the front line at
+bins of 2 d_L (the noise floor of std(x_f)). At the committed reduced size (W = 8 = 40 d_L, released volume 20)
+see validation/README.md, 'fingering'."""
 
 
 def table(results):
@@ -289,8 +299,18 @@ if __name__ == "__main__":
         results = {label: analyse(folder / f"{label}_out", width) for label in only
                    if (folder / f"{label}_out" / "particles.h5").exists()}
         if set(LABELS) <= set(results):
-            report(results, lambda q, m, bound, tol, passed, src: print(
-                f"  {'PASS' if passed else 'FAIL'} {q}: {m:.4g} ({tol})"))
+            rows = []
+            report(results, lambda *row: rows.append(row))
+            for q, m, bound, tol, passed, src in rows:
+                print(f"  {'PASS' if passed else 'FAIL'} {q}: {m:.4g} ({tol})")
+            # the section run_validation.py writes into results/summary.md, in its format
+            last = results["rolling"]["series"][-1]
+            note = NOTE if (last[3] < 2 or last[1] <= 5 * D_L) else ""
+            lines = [f"\n## fingering: {TITLE}\n\n![fingering](fingering.png)\n", table(results) + note + "\n",
+                     "| quantity | dpmapp | reference | tolerance | | source |\n|---|---|---|---|---|---|"]
+            lines += [f"| {q} | {m:.6g} | {b:.6g} | {tol} | {'PASS' if ok else 'FAIL'} | {src} |"
+                      for q, m, b, tol, ok, src in rows]
+            (folder / "fingering_summary.md").write_text("\n".join(lines) + "\n")
         else:
             print(table(results))
             for label, v in results.items():
