@@ -89,7 +89,7 @@ add_test(NAME validation_long
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/validation/run_validation.py
                  $<TARGET_FILE:dpmapp> --tier long --results ${CMAKE_BINARY_DIR}/validation_results_long
                  --workdir ${CMAKE_BINARY_DIR}/validation_work_long)
-set_tests_properties(validation_long PROPERTIES LABELS "long" TIMEOUT 3600)
+set_tests_properties(validation_long PROPERTIES LABELS "long" TIMEOUT 7200)  # fingering alone: ~30 min
 
 # Checkpoint and restart end to end: restart with a later end time, SIGKILL + resume, SIGTERM, damaged files.
 add_test(NAME restart_end_to_end
