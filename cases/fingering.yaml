@@ -29,7 +29,7 @@
 #
 # Size and cost: REDUCED. W = 8 across, a reservoir 3 long (settled depth ~1.4 = 7 d_L), a runout of 22,
 # t = 42 (35 after the release): 15,500 free + 2,900 held grains, 42,000 steps, 7.7e8 particle-steps. Measured
-# here (2 shared cores, `time`, partly beside a compile): 11 min 21 s wall, 9 min 45 s CPU, 1.14e6
+# here (2 shared cores, `time`): 11 min 21 s wall beside a compile, 10 min 8 s alone (9 min 50 s CPU), 1.1-1.3e6
 # particle-steps/s (the contacts with rolling resistance take the general contact kernel; the control without
 # rolling resistance, on the compiled kernel: 8 min 21 s wall, 1.54e6 particle-steps/s).
 # What it shows at this size: strong segregation, a front of large grains, and an avalanche that comes nearly
