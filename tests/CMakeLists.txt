@@ -89,7 +89,7 @@ add_test(NAME validation_long
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/validation/run_validation.py
                  $<TARGET_FILE:dpmapp> --tier long --results ${CMAKE_BINARY_DIR}/validation_results_long
                  --workdir ${CMAKE_BINARY_DIR}/validation_work_long)
-set_tests_properties(validation_long PROPERTIES LABELS "long" TIMEOUT 3600)
+set_tests_properties(validation_long PROPERTIES LABELS "long" TIMEOUT 7200)  # fingering alone: ~30 min
 
 # Checkpoint and restart end to end: restart with a later end time, SIGKILL + resume, SIGTERM, damaged files.
 add_test(NAME restart_end_to_end
@@ -140,7 +140,7 @@ set_tests_properties(${dpm_python_tests} PROPERTIES LABELS "cli" TIMEOUT 300)
 add_test(NAME repository_stands_alone COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_standalone.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(repository_stands_alone PROPERTIES LABELS "cli" TIMEOUT 60)
 
-# The example scenes of cases/ (drum, drum with lifters, hopper, chute, shear cell) at reduced length
+# The example scenes of cases/ (drum, drum with lifters, hopper, chute, shear cell, fingering) at reduced length
 # (--steps): they build, stop cleanly and keep every particle they insert (their full runs: README, 'Cases').
 add_test(NAME examples_short
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_examples.py $<TARGET_FILE:dpmapp> ${PROJECT_SOURCE_DIR})
