@@ -86,8 +86,7 @@ contact_laws:
     normal: {type: linear_spring_dashpot, restitution: 0.01, contact_duration: 0.05}
     tangential: {type: linear_coulomb, stiffness: 14.88, friction: 0.2679}
     rolling: {type: spring_dashpot_slider, stiffness: 20.83, damping: 0.309, friction: 0.1228}
-  - species: [base, base]           # never acts (held particles feel neither each other nor walls), but
-    normal: {type: linear_spring_dashpot, restitution: 0.01, contact_duration: 0.05}   # dpmapp check asks for it
+  # (no base-base law: held particles feel neither each other nor walls)
 
 particles:
   - type: rough_base

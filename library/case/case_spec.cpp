@@ -35,6 +35,14 @@ Spec simulationSpec() {
            "reads every slot for each contact. The results are the same bit for bit; 'general' is there to "
            "measure the cost of generality")
       .byDefault("auto");
+  s.real("neighbour_skin", Dimension::Length(),
+         "the Verlet skin: pairs closer than contact + skin are listed, and the list is rebuilt once a particle has "
+         "moved half the skin. Larger: fewer rebuilds, more listed pairs to test each step; a fast dense flow (an "
+         "avalanche, a dam break) gains from a skin of the order of its speed times a few hundred steps. Default: "
+         "a tenth of the smallest diameter (right for the benchmarks' gases and for slow packings). summary.json "
+         "reports the rebuilds (neighbour_list) to judge it by")
+      .optional()
+      .in(Range::positive());
   s.integer("sort_every_rebuilds",
             "sort the particles by cell every this many neighbour-list rebuilds, so that neighbours stay near in "
             "memory as the scene mixes; 0 keeps the order of insertion")

@@ -182,14 +182,17 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   throwIfAny(errors);
 
   // Which species pairs can touch: particle-particle and particle-wall. A like pair needs two particles of
-  // the species (a lone particle touches only walls and others), or one inserted during the run.
+  // the species (a lone particle touches only walls and others), or one inserted during the run. Held
+  // particles feel neither each other nor walls (they are not pushed): those pairs need no law.
   std::map<int, std::size_t> particlesOf;  // species -> how many particles it has or may get (2 = "several")
   for (std::size_t i = 0; i < particles.owned(); ++i) ++particlesOf[particles.species[i]];
   for (const auto& [sp, r] : future) particlesOf[sp] += 2;
   std::set<std::pair<int, int>> touching;
+  auto held = [&](int sp) { return motionOfSpecies[static_cast<std::size_t>(sp)] != ParticleStore::kFree; };
   for (const auto& [a, countA] : particlesOf) {
     for (const auto& [b, countB] : particlesOf)
-      if (a < b || (a == b && countA >= 2)) touching.emplace(a, b);
+      if ((a < b || (a == b && countA >= 2)) && !(held(a) && held(b))) touching.emplace(a, b);
+    if (held(a)) continue;
     for (const auto& w : walls) touching.emplace(std::min(a, w->species()), std::max(a, w->species()));
   }
   const std::vector<std::pair<int, int>> needed(touching.begin(), touching.end());
@@ -257,7 +260,7 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   settings.hierarchicalGrid = search == "hierarchical_grid" || (search == "auto" && largest >= 3 * smallestRadius);
   // A tenth of the smallest diameter: at the benchmarks' speeds the list then lasts hundreds of steps, while
   // it holds only about a third more pairs than touch.
-  settings.skin = 0.2 * smallestRadius;
+  settings.skin = sim.has("neighbour_skin") ? sim.real("neighbour_skin") : 0.2 * smallestRadius;
   settings.generalContactKernel = sim.string("contact_kernel") == "general";
   const std::string outside = sim.string("outside_domain");
   settings.outsideDomain = outside == "stop"   ? OutsideDomain::Stop

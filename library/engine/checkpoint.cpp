@@ -75,7 +75,7 @@ CaseSource CaseSource::read(const std::string& path) {
   text << in.rdbuf();
   if (!in) throw RunError("cannot read the case file '" + path + "'");
   const auto format = caseFormatOf(path);
-  return {fs::absolute(path).lexically_normal().string(), format == CaseFormat::Xml ? "xml" : "yaml", text.str()};
+  return {fs::absolute(path).lexically_normal().string(), format == CaseFormat::Xml ? "xml" : "yaml", text.str(), {}};
 }
 
 fs::path checkpointFolder(const fs::path& runFolder) { return runFolder / "checkpoints"; }

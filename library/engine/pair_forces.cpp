@@ -14,6 +14,9 @@ namespace {
 using LinearCoulombSlots = FixedSlots<NormalModel::LinearSpringDashpot, TangentialModel::LinearCoulomb>;
 using LinearFrictionlessSlots = FixedSlots<NormalModel::LinearSpringDashpot, TangentialModel::None>;
 using HertzMindlinSlots = FixedSlots<NormalModel::Hertz, TangentialModel::Mindlin>;
+// Rolling resistance of the elastic-plastic kind (Iwashita-Oda, MercuryDPM's default): the fingering scenes.
+using LinearCoulombRollingSlots =
+    FixedSlots<NormalModel::LinearSpringDashpot, TangentialModel::LinearCoulomb, RollingModel::SpringDashpotSlider>;
 }  // namespace
 
 Simulation::Kernel Simulation::chooseKernel() const {
@@ -22,16 +25,22 @@ Simulation::Kernel Simulation::chooseKernel() const {
   std::vector<char> present(static_cast<std::size_t>(laws_.speciesCount()), 0);
   for (std::size_t i = 0; i < p.size(); ++i) present[static_cast<std::size_t>(p.species[i])] = 1;
   if (p.size() == 0) std::fill(present.begin(), present.end(), 1);  // (all to come: judge every law)
+  // Two held species never meet in the pair list (listPairs skips held-held pairs): their law does not count.
+  auto held = [&](int a) {
+    return !motionOfSpecies_.empty() && motionOfSpecies_[static_cast<std::size_t>(a)] != ParticleStore::kFree;
+  };
   auto all = [&](auto matches) {
     for (int a = 0; a < laws_.speciesCount(); ++a)
       for (int b = 0; b < laws_.speciesCount(); ++b)
-        if (present[static_cast<std::size_t>(a)] && present[static_cast<std::size_t>(b)] && !matches(laws_(a, b)))
+        if (present[static_cast<std::size_t>(a)] && present[static_cast<std::size_t>(b)] && !(held(a) && held(b)) &&
+            !matches(laws_(a, b)))
           return false;
     return true;
   };
   if (all(LinearCoulombSlots::matches)) return Kernel::LinearCoulomb;
   if (all(LinearFrictionlessSlots::matches)) return Kernel::LinearFrictionless;
   if (all(HertzMindlinSlots::matches)) return Kernel::HertzMindlin;
+  if (all(LinearCoulombRollingSlots::matches)) return Kernel::LinearCoulombRolling;
   return Kernel::General;
 }
 
@@ -41,6 +50,8 @@ std::string Simulation::contactKernelName() const {
     case Kernel::LinearCoulomb: return "compiled for linear spring-dashpot + Coulomb friction";
     case Kernel::LinearFrictionless: return "compiled for linear spring-dashpot without friction";
     case Kernel::HertzMindlin: return "compiled for Hertz + Mindlin";
+    case Kernel::LinearCoulombRolling:
+      return "compiled for linear spring-dashpot + Coulomb friction + spring-dashpot-slider rolling resistance";
     case Kernel::General: break;
   }
   return settings_.generalContactKernel ? "general (asked for)" : "general (no compiled kernel for this slot set)";
@@ -53,6 +64,7 @@ void Simulation::computePairForces() {
     case Kernel::LinearCoulomb: return pairForces<LinearCoulombSlots>();
     case Kernel::LinearFrictionless: return pairForces<LinearFrictionlessSlots>();
     case Kernel::HertzMindlin: return pairForces<HertzMindlinSlots>();
+    case Kernel::LinearCoulombRolling: return pairForces<LinearCoulombRollingSlots>();
     case Kernel::General: return pairForces<AnySlots>();
   }
 }

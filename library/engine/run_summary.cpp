@@ -123,7 +123,13 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
                 {"peak_memory_bytes", peakBytes}, {"memory_before_case_bytes", baselineMemoryBytes},
                 {"peak_particles_of_this_process", peakParticles},
                 {"run_memory_bytes_per_particle",
-                 peakParticles > 0 ? (peakBytes - baselineMemoryBytes) / static_cast<double>(peakParticles) : 0.0}}},
+                 peakParticles > 0 ? (peakBytes - baselineMemoryBytes) / static_cast<double>(peakParticles) : 0.0},
+                {"neighbour_list",  // to judge simulation.neighbour_skin by: rebuilds are a pass over every pair
+                 {{"skin_m", sim.settings().skin}, {"rebuilds", sim.listRebuilds()},
+                  {"steps_per_rebuild", sim.listRebuilds() > 0 ? static_cast<double>(sim.steps()) /
+                                                                     static_cast<double>(sim.listRebuilds())
+                                                               : 0.0},
+                  {"listed_pairs_now", sim.listedPairs()}}}}},
       {"segments", json::parse(history.toJson())["segments"]},
       {"case_overrides", overrides}};
   summary["files"] = files;

@@ -135,6 +135,7 @@ class Simulation {
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
   std::size_t contactCount() const;  // particle pairs and wall contacts interacting in the last step
   std::uint64_t listRebuilds() const { return rebuilds_; }
+  std::size_t listedPairs() const { return pairs_.size(); }
   std::string contactKernelName() const;  // which compiled force kernel the particle pairs use
   // Contacts of the last force computation, if recording was asked for before it (outputs that write
   // contacts ask before the steps they write; recording costs a copy per contact, so it is off otherwise).
@@ -181,7 +182,7 @@ class Simulation {
   void pairForces(Audit audit = {});
   // Which compiled kernel the particle pairs use: the one for the slot set of every law between the
   // species present, or the general one.
-  enum class Kernel { General, LinearCoulomb, LinearFrictionless, HertzMindlin };
+  enum class Kernel { General, LinearCoulomb, LinearFrictionless, HertzMindlin, LinearCoulombRolling };
   Kernel chooseKernel() const;
   // The Verlet list from the current positions (wrapped, with fresh ghosts), keeping the history of the
   // pairs in `kept` (by pair key). `runTimeChanges` lets the run-time boundaries and inserters act first.

@@ -1,4 +1,5 @@
-// The force kernels compiled for one slot set (linear + Coulomb, linear frictionless, Hertz + Mindlin) against
+// The force kernels compiled for one slot set (linear + Coulomb, linear frictionless, Hertz + Mindlin, linear +
+// Coulomb + spring-dashpot-slider rolling) against
 // the general kernel that reads every slot per contact: the same scene must give the same state bit for bit,
 // and a scene whose laws fit no compiled kernel must take the general one.
 #include <gtest/gtest.h>
@@ -76,12 +77,54 @@ TEST(ContactKernels, HertzMindlinCompiledEqualsGeneral) {
                 "compiled for Hertz + Mindlin");
 }
 
-TEST(ContactKernels, RollingResistanceTakesTheGeneralKernel) {
+TEST(ContactKernels, LinearCoulombRollingCompiledEqualsGeneral) {
+  expectSameRun(
+      "{normal: {type: linear_spring_dashpot, stiffness: 2500, damping: 5e-3}, "
+      "tangential: {type: linear_coulomb, stiffness: 714, friction: 0.5}, "
+      "rolling: {type: spring_dashpot_slider, stiffness: 1000, damping: 1e-3, friction: 0.1}}",
+      "compiled for linear spring-dashpot + Coulomb friction + spring-dashpot-slider rolling resistance");
+}
+
+TEST(ContactKernels, ConstantTorqueRollingTakesTheGeneralKernel) {
   RunPlan plan = test::planFromYaml(
       "kernel_rolling",
       gas("{normal: {type: linear_spring_dashpot, stiffness: 2500, damping: 5e-3}, "
           "tangential: {type: linear_coulomb, stiffness: 714, friction: 0.5}, "
-          "rolling: {type: spring_dashpot_slider, stiffness: 100, friction: 0.1}}",
+          "rolling: {type: constant_torque, friction: 0.1}}",
           "auto"));
   EXPECT_EQ(plan.simulation->contactKernelName(), "general (no compiled kernel for this slot set)");
+}
+
+// Held particles feel neither each other nor walls: the scene needs no law between two held species, and
+// one given (here frictionless, unlike the others) does not keep the free pairs off their compiled kernel.
+TEST(ContactKernels, TheLawBetweenHeldSpeciesNeitherIsNeededNorChoosesTheKernel) {
+  auto scene = [](const std::string& baseLaw) {
+    return R"(simulation:
+  end_time: 1
+  time_step: 1e-6
+  domain: {min: [0, 0, -0.002], max: [0.016, 0.016, 0.02]}
+  gravity: [0, 0, -9.81]
+species:
+  - {name: base, density: 2500}
+  - {name: bead, density: 2500}
+contact_laws:
+  - {species: [bead, bead], normal: {type: linear_spring_dashpot, stiffness: 2500, damping: 5e-3},
+     tangential: {type: linear_coulomb, stiffness: 714, friction: 0.5}}
+  - {species: [bead, base], normal: {type: linear_spring_dashpot, stiffness: 2500, damping: 5e-3},
+     tangential: {type: linear_coulomb, stiffness: 714, friction: 0.5}}
+)" + baseLaw + R"(particles:
+  - {type: lattice, species: base, radius: 1 mm, spacing: 2 mm, region: {min: [0, 0, 0], max: [0.016, 0.016, 0.002]}}
+  - {type: lattice, species: bead, radius: 1 mm, spacing: 2.5 mm, region: {min: [0, 0, 0.004], max: [0.016, 0.016, 0.012]}}
+motions:
+  - {type: fixed, species: base}
+walls:
+  - {type: plane, species: base, point: [0, 0, -0.001], normal: [0, 0, 1]}
+)";
+  };
+  RunPlan without = test::planFromYaml("held_no_law", scene(""));
+  EXPECT_EQ(without.simulation->contactKernelName(), "compiled for linear spring-dashpot + Coulomb friction");
+  RunPlan with = test::planFromYaml(
+      "held_frictionless_law",
+      scene("  - {species: [base, base], normal: {type: linear_spring_dashpot, stiffness: 2500, damping: 5e-3}}\n"));
+  EXPECT_EQ(with.simulation->contactKernelName(), "compiled for linear spring-dashpot + Coulomb friction");
 }
