@@ -97,6 +97,8 @@ Spec checkpointSpec() {
 Spec buildCaseSpec() {
   Spec s("case", "a dpmapp case: what to simulate and what to write");
   s.section("simulation", simulationSpec(), "time, domain and global settings");
+  s.sectionList("parameters", parameterSpec(),
+                "named numbers every expression of the case may use, which events may change (set_parameter)");
   s.sectionList("species", speciesSpec(), "the materials");
   s.sectionList("contact_laws", contactLawSpec(),
                 "contact laws per species pair; unlisted pairs use the law without 'species', or else the "

@@ -2,6 +2,7 @@
 
 #include "case/case_overrides.hpp"
 #include "case/case_spec.hpp"
+#include "expr/parameters.hpp"
 #include "params/validate.hpp"
 #include "registry/catalog.hpp"
 
@@ -19,9 +20,10 @@ LoadedCase validateCase(std::optional<Node> tree, const std::string& path, const
   }
   applyOverrides(*tree, overrides, diagnostics);
   if (!diagnostics.empty()) throw CaseError(diagnostics);
-  Params params = validateTree(*tree, caseSpec(), catalog(), diagnostics);
+  auto parameters = readParameters(*tree);  // before the expressions are parsed: they may use them
+  Params params = validateTree(*tree, caseSpec(), catalog(), diagnostics, parameters);
   if (!diagnostics.empty()) throw CaseError(diagnostics);
-  return {path, std::move(*tree), std::move(params)};
+  return {path, std::move(*tree), std::move(params), std::move(parameters)};
 }
 
 }  // namespace

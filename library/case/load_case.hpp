@@ -1,5 +1,6 @@
 #pragma once
 // Reading and validating a case file: the first two steps of every command.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -8,10 +9,15 @@
 
 namespace dpm {
 
+class Parameters;
+
 struct LoadedCase {
   std::string path;
   Node tree;
   Params params;
+  // The case's named parameters, which its expressions read where this table keeps them: a case built twice
+  // from one LoadedCase would share them (load it again for a second, independent run).
+  std::shared_ptr<Parameters> parameters;
 };
 
 // Throws CaseError with every problem found (syntax, unknown keys, types, ranges, units, references...).

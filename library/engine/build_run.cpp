@@ -15,6 +15,7 @@
 #include "engine/build_context.hpp"
 #include "engine/scene_rules.hpp"
 #include "engine/time_step.hpp"
+#include "expr/parameters.hpp"
 #include "insertion/inserter.hpp"
 #include "motion/held_motion.hpp"
 #include "protocol/build_protocol.hpp"
@@ -100,21 +101,43 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   BuildContext context(species, settings.domain, settings.endTime, rng,
                        std::filesystem::path(loaded.path).parent_path());
 
+  context.parameters = loaded.parameters ? loaded.parameters : std::make_shared<Parameters>();
+  // Walls first (they need nothing else): regions may be the inside of a wall (inside_wall).
+  auto walls = buildAll<Wall>(root.list("walls"), context, errors);
+  context.wallCount = walls.size();
+  if (walls.size() == root.list("walls").size()) {
+    context.walls = &walls;
+    for (const auto& w : root.list("walls")) context.wallTypes.push_back(w.type);
+  }
+  // What events may switch: the boundaries and insertions that act during the run, by their place in the case.
   std::vector<std::unique_ptr<Boundary>> runBoundaries;
-  for (auto& b : buildAll<Boundary>(root.list("boundaries"), context, errors)) {
+  for (const auto& item : root.list("boundaries")) {
+    context.boundaryTypes.push_back(item.type);
+    context.runBoundaryOf.push_back(-1);
     try {
+      auto b = Factory<Boundary>::make(item, context);
       b->configure(context.topology);
+      if (b->actsDuringRun()) {
+        context.runBoundaryOf.back() = static_cast<long>(runBoundaries.size());
+        runBoundaries.push_back(std::move(b));
+      }
     } catch (const CaseError& e) {
       for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
     }
-    if (b->actsDuringRun()) runBoundaries.push_back(std::move(b));
   }
   settings.topology = context.topology;
-  auto walls = buildAll<Wall>(root.list("walls"), context, errors);
-  context.wallCount = walls.size();
-  auto protocol = buildProtocol(root, context, errors);
   auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
+  long runInserters = 0;
+  for (std::size_t k = 0; k < root.list("particles").size(); ++k) {
+    context.insertionTypes.push_back(root.list("particles")[k].type);
+    // (When some failed to build, the run stops at their errors: no second message about switching them.)
+    const bool built = inserters.size() == root.list("particles").size();
+    context.runInserterOf.push_back(!built ? 0 : inserters[k]->actsDuringRun() ? runInserters++ : -1);
+  }
   auto motions = buildAll<HeldMotion>(root.list("motions"), context, errors);
+  context.outputCount = root.list("outputs").size();
+  checkParameters(root, errors);
+  auto protocol = buildProtocol(root, context, errors);
   const std::vector<std::int16_t> motionOfSpecies = heldSpecies(root.list("motions"), species, errors);
   for (const auto& item : root.list("particles"))  // a bed is generated, not settled: it must not move under a flow
     if (item.type == "rough_base" &&
@@ -271,6 +294,7 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   std::vector<std::string> heldNames;
   for (std::size_t k = 0; k < motions.size(); ++k)
     heldNames.push_back(joinNames(root.list("motions")[k].strings("species")) + " " + motions[k]->describe());
+  context.walls = nullptr;  // moved into the simulation
   plan.simulation = std::make_unique<Simulation>(settings, std::move(species), std::move(laws), std::move(walls),
                                                  std::move(particles));
   if (!motions.empty()) {
@@ -282,6 +306,8 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   plan.notes.push_back("contact kernel: " + plan.simulation->contactKernelName());
   // Its own random stream, so that adding a run-time inserter does not change the initial scene.
   plan.simulation->seedRunRandom(static_cast<std::uint64_t>(sim.integer("seed")) ^ 0x9E3779B97F4A7C15ULL);
+  plan.simulation->setOutputCount(plan.outputs.size());
+  plan.simulation->setParameters(context.parameters);
   for (auto& b : runBoundaries) plan.simulation->addDuringRun(std::move(b));
   if (protocol) {
     plan.notes.push_back("protocol: " + std::to_string(protocol->measurements().size()) + " measurements, " +

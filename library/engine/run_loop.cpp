@@ -29,9 +29,11 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
     for (auto& out : plan.outputs) needed = needed || out->needsContacts(time, steps, dt, atEnd(time));
     sim.recordContacts(needed);
   };
+  // A disabled output's schedule still moves on (due() is asked): enabled again, it writes at its next
+  // scheduled time, as if it had never stopped, and nothing in between.
   auto writeDue = [&] {
-    for (auto& out : plan.outputs)
-      if (out->due(sim)) out->write(sim);
+    for (std::size_t k = 0; k < plan.outputs.size(); ++k)
+      if (plan.outputs[k]->due(sim) && sim.outputEnabled(k)) plan.outputs[k]->write(sim);
   };
 
   RunHistory history = options.restart ? RunHistory::fromJson(options.restart->runRecord) : RunHistory{};
@@ -102,8 +104,8 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   if (report.stoppedAtStepLimit) checkpoint("steps", offSchedule());
   const bool complete = report.stoppedBySignal == 0 && !report.stoppedAtStepLimit;
   if (complete) {
-    for (auto& out : plan.outputs)
-      for (auto& f : out->close(sim)) report.files.push_back(f);
+    for (std::size_t k = 0; k < plan.outputs.size(); ++k)
+      for (auto& f : plan.outputs[k]->close(sim, sim.outputEnabled(k))) report.files.push_back(f);
     if (policy.atEnd) checkpoint("end");
   }
   report.wallSeconds = secondsSince(start);

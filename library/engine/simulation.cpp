@@ -149,6 +149,26 @@ void Simulation::setWallEnabled(std::size_t wall, bool on) {
   wallOn_.at(wall) = on;
 }
 
+void Simulation::startWallMotion(std::size_t wall) { walls_.at(wall)->startMotion(time_); }
+
+namespace {
+void setSwitch(std::vector<char>& on, std::size_t count, std::size_t k, bool value) {
+  if (on.empty()) on.assign(count, 1);
+  on.at(k) = value;
+}
+}  // namespace
+
+void Simulation::setBoundaryEnabled(std::size_t k, bool on) { setSwitch(boundaryOn_, runBoundaries_.size(), k, on); }
+void Simulation::setInserterEnabled(std::size_t k, bool on) { setSwitch(inserterOn_, runInserters_.size(), k, on); }
+void Simulation::setOutputEnabled(std::size_t k, bool on) { setSwitch(outputOn_, outputCount_, k, on); }
+
+// The walls' velocities at this time follow at once (the contacts of this step see them); where they are
+// follows from the next step's advance, which reads the new value.
+void Simulation::setParameter(std::size_t k, double value) {
+  parameters_->set(k, value);
+  for (auto& w : walls_) w->refreshVelocity(time_);
+}
+
 void Simulation::setGravity(const Vec3& gravity) {
   const double before = potentialEnergy();
   settings_.gravity = gravity;
@@ -179,14 +199,16 @@ bool Simulation::applyRunTimeChanges(double dt, bool checkDomain) {
   if (!runBoundaries_.empty()) {
     const double before = kineticEnergy() + potentialEnergy();
     std::size_t byBoundaries = 0;
-    for (auto& b : runBoundaries_) byBoundaries += b->duringRun(particles_, time_);
+    for (std::size_t k = 0; k < runBoundaries_.size(); ++k)
+      if (boundaryEnabled(k)) byBoundaries += runBoundaries_[k]->duringRun(particles_, time_);
     if (byBoundaries > 0) energy_.removed += before - (kineticEnergy() + potentialEnergy());
     removedNow += byBoundaries;
   }
   // New particles are free at first, placed after the free ones (ParticleStore::addOwned); those of a held
   // species are then held, and bring no energy.
   const std::size_t first = particles_.mobile();
-  for (auto& in : runInserters_) insertedNow += in->duringRun(particles_, time_ - dt, dt, rng_);
+  for (std::size_t k = 0; k < runInserters_.size(); ++k)
+    if (inserterEnabled(k)) insertedNow += runInserters_[k]->duringRun(particles_, time_ - dt, dt, rng_);
   bool holdSome = false;
   for (std::size_t i = first; i < particles_.mobile(); ++i) {
     if (!motionOfSpecies_.empty() && motionOfSpecies_[static_cast<std::size_t>(particles_.species[i])] != ParticleStore::kFree)

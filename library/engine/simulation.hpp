@@ -10,6 +10,7 @@
 #include <random>
 
 #include "boundaries/boundary.hpp"
+#include "expr/parameters.hpp"
 #include "insertion/inserter.hpp"
 #include "motion/held_motion.hpp"
 #include "protocol/protocol.hpp"
@@ -103,6 +104,23 @@ class Simulation {
   bool wallEnabled(std::size_t wall) const { return wallOn_.empty() || wallOn_[wall]; }
   void setGravity(const Vec3& gravity);
   void setControlledWallVelocity(std::size_t wall, const Vec3& v) { walls_.at(wall)->setControlledVelocity(v, time_); }
+  // A wall declared 'motion_starts: by_event' starts its motion now (t_start = time()).
+  void startWallMotion(std::size_t wall);
+  // Run-time boundaries and inserters (by their index among those that act during the run) and outputs (by their
+  // index in 'outputs') that events switch off and on. A disabled boundary removes nothing; a disabled inserter
+  // inserts nothing and owes nothing for the time it is off; a disabled output writes nothing (its schedule runs
+  // on, so it writes again at its next scheduled time once enabled).
+  void setBoundaryEnabled(std::size_t k, bool on);
+  void setInserterEnabled(std::size_t k, bool on);
+  void setOutputEnabled(std::size_t k, bool on);
+  bool boundaryEnabled(std::size_t k) const { return boundaryOn_.empty() || boundaryOn_[k]; }
+  bool inserterEnabled(std::size_t k) const { return inserterOn_.empty() || inserterOn_[k]; }
+  bool outputEnabled(std::size_t k) const { return outputOn_.empty() || outputOn_[k]; }
+  void setOutputCount(std::size_t n) { outputCount_ = n; }
+  // The case's named parameters (expr/parameters.hpp): an event sets one; the walls' velocities then follow.
+  void setParameters(std::shared_ptr<Parameters> parameters) { parameters_ = std::move(parameters); }
+  const Parameters* parameters() const { return parameters_.get(); }
+  void setParameter(std::size_t k, double value);
   // Returns how many it removed; like a boundary's, they are counted in removed() by the run-time changes that
   // called it (applyRunTimeChanges), and only there may it be called.
   template <class Inside>
@@ -240,6 +258,9 @@ class Simulation {
   std::vector<std::int16_t> motionOfSpecies_;  // empty when nothing is held
   std::unique_ptr<Protocol> protocol_;
   std::vector<char> wallOn_;  // empty: every wall acts
+  std::vector<char> boundaryOn_, inserterOn_, outputOn_;  // empty: every one acts
+  std::size_t outputCount_ = 0;
+  std::shared_ptr<Parameters> parameters_;
   bool heldMove_ = false;  // some held particles move (not all fixed)
   std::mt19937_64 rng_;
   std::size_t inserted_ = 0, removed_ = 0, leftDomain_ = 0;

@@ -93,6 +93,15 @@ void Simulation::saveState(BinaryWriter& out) const {
     protocol.put(energy_.gravitySwitch);
     protocol.put<std::uint64_t>(wallOn_.size());
     for (char on : wallOn_) protocol.put<std::uint8_t>(on);
+    // Since the switches of boundaries, inserters and outputs, the parameters and the wall starts (older
+    // checkpoints end above: read back only when present).
+    for (const auto* on : {&boundaryOn_, &inserterOn_, &outputOn_}) {
+      protocol.put<std::uint64_t>(on->size());
+      for (char c : *on) protocol.put<std::uint8_t>(c);
+    }
+    protocol.put<std::uint64_t>(parameters_ ? parameters_->size() : 0);
+    for (std::size_t k = 0; parameters_ && k < parameters_->size(); ++k) protocol.put(parameters_->value(k));
+    for (const auto& w : walls_) protocol.put(w->motionStart());
     out.putSection("protocol", protocol);
   }
   if (settings_.energyAudit) {  // the same case writes and reads it
@@ -168,7 +177,8 @@ void Simulation::restoreState(BinaryReader& in) {
   }
   Vec3 gravity = settings_.gravity;
   double gravitySwitch = 0;
-  std::vector<char> wallOn;
+  std::vector<char> wallOn, boundaryOn, inserterOn, outputOn;
+  std::vector<double> parameterValues, motionStarts;
   if (protocol_) {
     BinaryReader protocol = in.section("protocol");
     protocol_->restoreState(protocol);
@@ -178,6 +188,28 @@ void Simulation::restoreState(BinaryReader& in) {
     const auto walls = protocol.get<std::uint64_t>();
     if (walls != 0 && walls != walls_.size()) protocol.fail("the wall switches are for another number of walls");
     for (std::uint64_t k = 0; k < walls; ++k) wallOn.push_back(static_cast<char>(protocol.get<std::uint8_t>() != 0));
+    if (protocol.remaining() > 0) {
+      const std::size_t counts[] = {runBoundaries_.size(), runInserters_.size(), outputCount_};
+      const char* what[] = {"run-time boundaries", "run-time inserters", "outputs"};
+      std::vector<char>* into[] = {&boundaryOn, &inserterOn, &outputOn};
+      for (int s = 0; s < 3; ++s) {
+        const auto n = protocol.get<std::uint64_t>();
+        if (n != 0 && n != counts[s]) protocol.fail(std::string("the switches are for another number of ") + what[s]);
+        for (std::uint64_t k = 0; k < n; ++k) into[s]->push_back(static_cast<char>(protocol.get<std::uint8_t>() != 0));
+      }
+      const auto n = protocol.get<std::uint64_t>();
+      if (n != (parameters_ ? parameters_->size() : 0)) protocol.fail("the checkpoint has another number of parameters");
+      for (std::uint64_t k = 0; k < n; ++k) {
+        parameterValues.push_back(protocol.get<double>());
+        if (!std::isfinite(parameterValues.back())) protocol.fail("a parameter's value is not finite");
+      }
+      for (std::size_t k = 0; k < walls_.size(); ++k) {
+        motionStarts.push_back(protocol.get<double>());
+        if (!(motionStarts.back() == -1 || (motionStarts.back() >= 0 && motionStarts.back() <= time)) ||
+            (motionStarts.back() >= 0 && !walls_[k]->startsByEvent()))
+          protocol.fail("a wall's motion start is not valid");
+      }
+    }
     protocol.expectEnd();
   }
   ContactEnergyLedger ledger;
@@ -212,6 +244,11 @@ void Simulation::restoreState(BinaryReader& in) {
   energy_.gravitySwitch = gravitySwitch;
   settings_.gravity = gravity;
   wallOn_ = std::move(wallOn);
+  boundaryOn_ = std::move(boundaryOn);
+  inserterOn_ = std::move(inserterOn);
+  outputOn_ = std::move(outputOn);
+  for (std::size_t k = 0; k < parameterValues.size(); ++k) parameters_->set(k, parameterValues[k]);
+  for (std::size_t k = 0; k < motionStarts.size(); ++k) walls_[k]->restoreMotionStart(motionStarts[k]);
   if (protocol_) protocol_->reapplyControllers(*this);
   ledger_ = ledger;
   rng_ = rng;

@@ -5,17 +5,25 @@
 #include <cmath>
 #include <numbers>
 
+#include "expr/parameters.hpp"
+
 namespace dpm {
 
 struct TimeFunction::Compiled {
   mu::Parser parser;
   double t = 0;  // the parser reads this variable by address, so it lives next to it on the heap
+  std::shared_ptr<Parameters> parameters;  // and these where the case's table keeps them
 };
 
-std::optional<TimeFunction> TimeFunction::parse(const std::string& expression, std::string* error) {
+std::optional<TimeFunction> TimeFunction::parse(const std::string& expression, std::string* error,
+                                                const std::shared_ptr<Parameters>& parameters) {
   auto compiled = std::make_shared<Compiled>();
+  compiled->parameters = parameters;
   try {
     compiled->parser.DefineVar("t", &compiled->t);
+    if (parameters)
+      for (std::size_t k = 0; k < parameters->size(); ++k)
+        compiled->parser.DefineVar(parameters->names()[k], parameters->address(k));
     compiled->parser.DefineConst("pi", std::numbers::pi);
     compiled->parser.DefineConst("e", std::numbers::e);
     compiled->parser.SetExpr(expression);
@@ -28,8 +36,13 @@ std::optional<TimeFunction> TimeFunction::parse(const std::string& expression, s
   } catch (const mu::Parser::exception_type& e) {
     if (error) {
       *error = "malformed expression '" + expression + "': " + e.GetMsg();
-      if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN)
-        *error += " (expressions may use the time 't', the constants 'pi' and 'e', and muParser functions)";
+      if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN) {
+        std::string names;
+        if (parameters)
+          for (const auto& n : parameters->names()) names += n + ", ";
+        *error += " (expressions may use the time 't', the constants 'pi' and 'e', " +
+                  (names.empty() ? "" : "the case's parameters " + names) + "and muParser functions)";
+      }
     }
     return std::nullopt;
   }

@@ -1,7 +1,8 @@
 #pragma once
 // A scalar or vector that may vary in time, written in the case file as a number or as a muParser
 // expression in t (seconds), e.g. "2*pi*min(t/0.1, 1)". Constants are kept as plain numbers, so a
-// parameter that does not vary costs nothing to evaluate.
+// parameter that does not vary costs nothing to evaluate. An expression may also use the case's named
+// parameters (expr/parameters.hpp), read where they live, so that an event changing one changes it here.
 #include <array>
 #include <memory>
 #include <optional>
@@ -11,12 +12,16 @@
 
 namespace dpm {
 
+class Parameters;
+
 class TimeFunction {
  public:
   TimeFunction(double constant = 0) : constant_(constant) {}  // NOLINT: a number is a constant function
 
-  // Parses and test-evaluates at t = 0. On failure returns nullopt and explains in `error`.
-  static std::optional<TimeFunction> parse(const std::string& expression, std::string* error);
+  // Parses and test-evaluates at t = 0, with the case's parameters (if any) as variables; the function keeps
+  // them alive. On failure returns nullopt and explains in `error`.
+  static std::optional<TimeFunction> parse(const std::string& expression, std::string* error,
+                                           const std::shared_ptr<Parameters>& parameters = nullptr);
 
   double operator()(double t) const;
   bool isConstant() const { return !compiled_; }

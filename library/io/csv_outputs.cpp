@@ -55,8 +55,8 @@ class CsvOutput : public Output {
     rows(s, out_);
     flush();
   }
-  std::vector<std::filesystem::path> close(const Simulation& s) override {
-    write(s);
+  std::vector<std::filesystem::path> close(const Simulation& s, bool writeFinal) override {
+    if (writeFinal) write(s);
     out_.close();
     return {path_};
   }

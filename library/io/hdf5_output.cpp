@@ -186,8 +186,8 @@ class Hdf5Output final : public Output {
     f.flushAndClose();
     ++count_;
   }
-  std::vector<std::filesystem::path> close(const Simulation& s) override {
-    write(s);  // the final state, unless it was just written
+  std::vector<std::filesystem::path> close(const Simulation& s, bool writeFinal) override {
+    if (writeFinal) write(s);  // the final state, unless it was just written
     return {path_};
   }
 

@@ -23,8 +23,9 @@ class Output {
   virtual void write(const Simulation& simulation) = 0;
   // The files it writes in the run folder ('*' for a snapshot number), so that two outputs never share one.
   virtual std::vector<std::string> fileNames() const = 0;
-  // Called once after the last step; returns the files a user should open, for the summary.
-  virtual std::vector<std::filesystem::path> close(const Simulation& simulation) = 0;
+  // Called once after the last step; writes the final state unless `writeFinal` is false (an output an event
+  // disabled, protocol/actions.cpp) and returns the files a user should open, for the summary.
+  virtual std::vector<std::filesystem::path> close(const Simulation& simulation, bool writeFinal = true) = 0;
 
   // Whether the forces of the step that ends at (time, step) must be recorded as contacts for this
   // output (contact network, coordination). `last` is true for the run's last step, which close() writes.

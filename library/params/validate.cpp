@@ -8,6 +8,7 @@
 
 #include "core/text.hpp"
 #include "core/units.hpp"
+#include "expr/parameters.hpp"
 
 namespace dpm {
 namespace {
@@ -22,7 +23,8 @@ struct Reference {
 
 class Validator {
  public:
-  Validator(const Catalog& catalog, Diagnostics& diagnostics) : catalog_(catalog), diag_(diagnostics) {}
+  Validator(const Catalog& catalog, Diagnostics& diagnostics, std::shared_ptr<Parameters> parameters)
+      : catalog_(catalog), diag_(diagnostics), parameters_(std::move(parameters)) {}
 
   Params map(const Node& node, const Spec& spec, const std::string& context, bool isComponent) {
     Params out;
@@ -160,7 +162,8 @@ class Validator {
     std::string error;
     const auto parsed = parseNumberWithUnit(n.scalar, &error);
     if (!parsed) {
-      if (p.type != ParamType::RealFunction && p.type != ParamType::VectorFunction && TimeFunction::parse(n.scalar, nullptr))
+      if (p.type != ParamType::RealFunction && p.type != ParamType::VectorFunction &&
+          TimeFunction::parse(n.scalar, nullptr, parameters_))
         error = "'" + trim(n.scalar) + "' is an expression, but '" + p.name +
                 "' does not vary in time: give a number (with an optional unit)";
       diag_.error(inside(n), "'" + p.name + "' in " + context + ": " + error);
@@ -190,7 +193,7 @@ class Validator {
       return TimeFunction(*v);
     }
     std::string error;
-    auto f = TimeFunction::parse(n.scalar, &error);
+    auto f = TimeFunction::parse(n.scalar, &error, parameters_);
     if (!f) diag_.error(inside(n), "'" + p.name + "' in " + context + ": " + error);
     return f;
   }
@@ -445,6 +448,7 @@ class Validator {
 
   const Catalog& catalog_;
   Diagnostics& diag_;
+  std::shared_ptr<Parameters> parameters_;  // the case's named parameters, which expressions may use
   std::set<std::string> incomplete_;
   std::map<std::string, std::map<std::string, SourceLocation>> names_;
   std::vector<Reference> references_;
@@ -452,8 +456,9 @@ class Validator {
 
 }  // namespace
 
-Params validateTree(const Node& root, const Spec& rootSpec, const Catalog& catalog, Diagnostics& diagnostics) {
-  Validator v(catalog, diagnostics);
+Params validateTree(const Node& root, const Spec& rootSpec, const Catalog& catalog, Diagnostics& diagnostics,
+                    std::shared_ptr<Parameters> parameters) {
+  Validator v(catalog, diagnostics, std::move(parameters));
   Params out = v.map(root, rootSpec, "the case", false);
   v.checkReferences();
   return out;

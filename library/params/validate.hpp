@@ -1,6 +1,8 @@
 #pragma once
 // Checks a case tree against the specs and converts it to Params. Every problem is collected; the
 // result is only usable when `diagnostics` stayed empty.
+#include <memory>
+
 #include "core/diagnostics.hpp"
 #include "params/node.hpp"
 #include "params/params.hpp"
@@ -9,6 +11,10 @@
 
 namespace dpm {
 
-Params validateTree(const Node& root, const Spec& rootSpec, const Catalog& catalog, Diagnostics& diagnostics);
+class Parameters;
+
+// `parameters`: the case's named parameters (expr/parameters.hpp), which its expressions may use.
+Params validateTree(const Node& root, const Spec& rootSpec, const Catalog& catalog, Diagnostics& diagnostics,
+                    std::shared_ptr<Parameters> parameters = nullptr);
 
 }  // namespace dpm

@@ -5,6 +5,7 @@
 
 #include "core/diagnostics.hpp"
 #include "engine/build_context.hpp"
+#include "expr/parameters.hpp"
 #include "protocol/condition.hpp"
 #include "registry/factory.hpp"
 
@@ -55,6 +56,26 @@ Spec controllerSpec() {
   return s;
 }
 
+Spec parameterSpec() {
+  Spec s("parameter", "a named number that every expression of the case may use (wall motions, rates, targets, "
+                      "conditions) and that an event's set_parameter changes during the run");
+  s.string("name", "the name expressions use: letters, digits and '_', starting with a letter; not t, step, "
+                   "particles, pi, e, a muParser function or a measurement's name");
+  s.real("value", Dimension::none(), "its value at the start, in the SI unit of where it is used");
+  return s;
+}
+
+void checkParameters(const Params& root, Diagnostics& errors) {
+  std::set<std::string> seen;
+  for (const auto& item : root.list("parameters")) {
+    const std::string name = item.string("name");
+    if (const std::string problem = parameterNameProblem(name); !problem.empty())
+      errors.error(item.whereOf("name"), problem);
+    else if (!seen.insert(name).second)
+      errors.error(item.whereOf("name"), "the parameter '" + name + "' is given twice");
+  }
+}
+
 std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& context, Diagnostics& errors) {
   const ParamsList& measurementItems = root.list("measurements");
   const ParamsList& eventItems = root.list("events");
@@ -70,6 +91,8 @@ std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& contex
     else if (std::find(names.begin(), names.end(), name) != names.end())
       errors.error(item.whereOf("name"), "the name '" + name + "' is taken (by another measurement, or by t, step, "
                                          "particles)");
+    else if (context.parameters->index(name))
+      errors.error(item.whereOf("name"), "the name '" + name + "' is taken by a parameter (in 'parameters')");
     names.push_back(name);
     try {
       measurements.push_back(Factory<Measurement>::make(item, context));
@@ -86,7 +109,7 @@ std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& contex
     if (item.has("at")) e.at = item.real("at");
     if (item.has("when")) {
       std::string problem;
-      e.when = Condition::compile(item.string("when"), names, problem);
+      e.when = Condition::compile(item.string("when"), names, context.parameters, problem);
       if (!e.when) errors.error(item.whereOf("when"), problem);
     }
     e.checkEvery = item.integer("check_every");

@@ -14,5 +14,9 @@ class Spec;
 std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& context, Diagnostics& errors);
 Spec eventSpec();       // the `events` items, for the case's spec
 Spec controllerSpec();  // the `controllers` items
+Spec parameterSpec();   // the `parameters` items
+// The case's `parameters` (read before validation, expr/parameters.hpp, which leaves out the bad ones): names that
+// are not identifiers, are taken by expressions or are given twice.
+void checkParameters(const Params& root, Diagnostics& errors);
 
 }  // namespace dpm

@@ -4,32 +4,42 @@
 
 #include <numbers>
 
+#include "expr/parameters.hpp"
+
 namespace dpm {
 
 struct Condition::Parser {
   mu::Parser parser;
   std::vector<double> variables;  // read by the parser through their addresses: sized once, never moved
+  std::shared_ptr<Parameters> parameters;  // kept alive: the parser reads them too
 };
 
 Condition::Condition() : parser_(std::make_unique<Parser>()) {}
 Condition::~Condition() = default;
 
 std::shared_ptr<Condition> Condition::compile(const std::string& text, const std::vector<std::string>& names,
-                                              std::string& error) {
+                                              const std::shared_ptr<Parameters>& parameters, std::string& error) {
   std::shared_ptr<Condition> c(new Condition());
   c->text_ = text;
   auto& p = *c->parser_;
   p.variables.assign(names.size(), 0.0);
+  p.parameters = parameters;
+  std::vector<std::string> known = names;
   try {
     for (std::size_t k = 0; k < names.size(); ++k) p.parser.DefineVar(names[k], &p.variables[k]);
+    if (parameters)
+      for (std::size_t k = 0; k < parameters->size(); ++k) {
+        p.parser.DefineVar(parameters->names()[k], parameters->address(k));
+        known.push_back(parameters->names()[k]);
+      }
     p.parser.DefineConst("pi", std::numbers::pi);
     p.parser.SetExpr(text);
     p.parser.Eval();  // parses now: errors are found when the case is checked, not when the run gets there
   } catch (const mu::Parser::exception_type& e) {
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    std::string list;
+    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
     error = "the condition '" + text + "' does not parse: " + e.GetMsg() +
-            (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN ? " (it may use " + known + ")" : "");
+            (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN ? " (it may use " + list + ")" : "");
     return nullptr;
   }
   return c;

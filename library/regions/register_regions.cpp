@@ -8,6 +8,7 @@ void registerSphereRegion(Catalog& catalog);
 void registerCylinderRegion(Catalog& catalog);
 void registerHalfSpaceRegion(Catalog& catalog);
 void registerCombinedRegions(Catalog& catalog);
+void registerInsideWallRegion(Catalog& catalog);
 
 void registerRegions(Catalog& catalog) {
   catalog.kind("region", "a part of space that insertion fills and deletion empties; a map without 'type' is a box");
@@ -16,6 +17,7 @@ void registerRegions(Catalog& catalog) {
   registerCylinderRegion(catalog);
   registerHalfSpaceRegion(catalog);
   registerCombinedRegions(catalog);
+  registerInsideWallRegion(catalog);
 }
 
 }  // namespace dpm

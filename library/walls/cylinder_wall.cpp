@@ -1,6 +1,7 @@
 // Wall 'cylinder': an infinite circular cylinder; particles inside it (a drum, a pipe) or outside it (a
 // shaft, a rod). Rotating it about its own axis makes a rotating drum.
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/diagnostics.hpp"
@@ -20,6 +21,34 @@ class CylinderWall final : public Wall {
     return std::abs(directionToWorld(axis_).dot(direction)) > 1 - 1e-9;
   }
   bool unbounded() const override { return true; }
+
+  // The inside (distance from the axis below the radius, whichever side the particles are on): unbounded along
+  // the axis. Its volume within a box is exact when the axis is a coordinate axis and the disc fits in the box.
+  std::optional<WallSolid> solid() const override {
+    const Vec3 a = directionToWorld(axis_), p = reference();
+    const double r = radius_;
+    WallSolid s;
+    s.signedDistance = [a, p, r](const Vec3& x) {
+      const Vec3 d = x - p;
+      return (d - d.dot(a) * a).norm() - r;
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      const bool across = a[i] == 0;  // normal to the axis: the cylinder reaches r either side of it
+      s.bounds.min[i] = across ? p[i] - r : -inf;
+      s.bounds.max[i] = across ? p[i] + r : inf;
+    }
+    s.volumeWithin = [a, p, r](const Box& box) -> std::optional<double> {
+      for (int j = 0; j < 3; ++j) {
+        if (std::abs(a[j]) != 1) continue;
+        for (int i = 0; i < 3; ++i)
+          if (i != j && (p[i] - r < box.min[i] || p[i] + r > box.max[i])) return std::nullopt;
+        return std::numbers::pi * r * r * (box.max[j] - box.min[j]);
+      }
+      return std::nullopt;
+    };
+    return s;
+  }
 
   SurfaceMesh surface(const Box& view) const override {
     // A tube as long as the view is wide, centred where the view's centre projects onto the axis.

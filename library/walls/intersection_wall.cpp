@@ -50,6 +50,48 @@ class IntersectionWall final : public Wall {
     return !anyEdge;  // all faces parallel: a slab or a half-space
   }
 
+  // The convex solid itself (particles are outside it). Bounded: the box of its corners and its volume, the sum
+  // over its faces of area x height / 3 seen from a point inside (the corners' mean); an unbounded one: the
+  // whole of space as bounds, its volume left to Monte Carlo.
+  std::optional<WallSolid> solid() const override {
+    std::vector<HalfSpace> world;
+    for (const auto& h : planes_) {
+      const Vec3 n = directionToWorld(h.normal);
+      world.push_back({n, h.offset + n.dot(reference())});
+    }
+    WallSolid s;
+    s.signedDistance = [world](const Vec3& x) {
+      double d = -std::numeric_limits<double>::infinity();
+      for (const auto& h : world) d = std::max(d, h.normal.dot(x) - h.offset);
+      return d;
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    s.bounds = {Vec3::Constant(-inf), Vec3::Constant(inf)};
+    if (unbounded()) return s;
+    const SurfaceMesh mesh = surface(Box{});
+    if (mesh.points.empty()) return s;
+    Box box{Vec3::Constant(inf), Vec3::Constant(-inf)};
+    Vec3 centre = Vec3::Zero();
+    for (const auto& q : mesh.points) box.min = box.min.cwiseMin(q), box.max = box.max.cwiseMax(q), centre += q;
+    centre /= static_cast<double>(mesh.points.size());
+    double volume = 0;
+    for (const auto& polygon : mesh.polygons) {
+      Vec3 area = Vec3::Zero();  // twice the vector area, by the fan from the first corner
+      const Vec3& first = mesh.points[static_cast<std::size_t>(polygon[0])];
+      for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+        area += (mesh.points[static_cast<std::size_t>(polygon[k])] - first)
+                    .cross(mesh.points[static_cast<std::size_t>(polygon[k + 1])] - first);
+      if (area.norm() == 0) continue;
+      volume += area.norm() / 2 * std::abs(area.normalized().dot(first - centre)) / 3;
+    }
+    s.bounds = box;
+    s.volumeWithin = [box, volume](const Box& within) -> std::optional<double> {
+      if ((box.min.array() < within.min.array()).any() || (box.max.array() > within.max.array()).any()) return std::nullopt;
+      return volume;
+    };
+    return s;
+  }
+
   SurfaceMesh surface(const Box&) const override {  // a bounded solid: drawn whole
     // Each face: the corners (three-plane points) that lie on it and inside all others, ordered by angle.
     SurfaceMesh mesh;

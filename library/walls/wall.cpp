@@ -7,8 +7,30 @@
 namespace dpm {
 
 Wall::Wall(int species, const Vec3& reference, WallMotion motion)
-    : species_(species), reference_(reference), motion_(std::move(motion)), velocity_(motion_.velocity(0)),
-      angularVelocity_(motion_.angularVelocity(0)) {}
+    : species_(species), reference_(reference), motion_(std::move(motion)) {
+  refreshVelocity(0);  // once every member is set (the start time too)
+}
+
+// Before an event starts it, a motion that starts by an event is at rest; after, its clock starts at t_start.
+Vec3 Wall::motionVelocity(double t) const {
+  if (!motion_.startsByEvent) return motion_.velocity(t);
+  return motionStart_ >= 0 ? motion_.velocity(t - motionStart_) : Vec3::Zero();
+}
+
+Vec3 Wall::motionAngularVelocity(double t) const {
+  if (!motion_.startsByEvent) return motion_.angularVelocity(t);
+  return motionStart_ >= 0 ? motion_.angularVelocity(t - motionStart_) : Vec3::Zero();
+}
+
+void Wall::startMotion(double t) {
+  motionStart_ = t;
+  refreshVelocity(t);
+}
+
+void Wall::refreshVelocity(double t) {
+  velocity_ = motionVelocity(t) + controlled_;
+  angularVelocity_ = motionAngularVelocity(t);
+}
 
 void Wall::contacts(const Vec3& x, double range, std::vector<WallContact>& out) const {
   const std::size_t first = out.size();
@@ -17,8 +39,8 @@ void Wall::contacts(const Vec3& x, double range, std::vector<WallContact>& out) 
 }
 
 void Wall::advance(double t, double dt) {
-  const Vec3 v = motion_.velocity(t + 0.5 * dt) + controlled_;
-  const Vec3 w = motion_.angularVelocity(t + 0.5 * dt);
+  const Vec3 v = motionVelocity(t + 0.5 * dt) + controlled_;
+  const Vec3 w = motionAngularVelocity(t + 0.5 * dt);
   reference_ += v * dt;
   const double angle = w.norm() * dt;
   if (angle > 0) {
@@ -27,13 +49,13 @@ void Wall::advance(double t, double dt) {
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(rotation_, Eigen::ComputeFullU | Eigen::ComputeFullV);
     rotation_ = svd.matrixU() * svd.matrixV().transpose();
   }
-  velocity_ = motion_.velocity(t + dt) + controlled_;
-  angularVelocity_ = motion_.angularVelocity(t + dt);
+  velocity_ = motionVelocity(t + dt) + controlled_;
+  angularVelocity_ = motionAngularVelocity(t + dt);
 }
 
 void Wall::setControlledVelocity(const Vec3& v, double t) {
   controlled_ = v;
-  velocity_ = motion_.velocity(t) + controlled_;
+  velocity_ = motionVelocity(t) + controlled_;
 }
 
 void Wall::saveState(BinaryWriter& out) const {
@@ -59,7 +81,7 @@ void Wall::restoreState(BinaryReader& in) {
 }
 
 WallMotion WallMotion::fromParams(const Params& p) {
-  return {p.vectorFunction("velocity"), p.vectorFunction("angular_velocity")};
+  return {p.vectorFunction("velocity"), p.vectorFunction("angular_velocity"), p.string("motion_starts") == "by_event"};
 }
 
 void declareMotion(Spec& s) {
@@ -68,6 +90,10 @@ void declareMotion(Spec& s) {
   s.vectorFunction("angular_velocity", Dimension::AngularVelocity(),
                    "angular velocity about the reference point, may depend on t (e.g. [0, 0, \"2*pi*min(t, 1)\"])")
       .byDefault("0 0 0");
+  s.choice("motion_starts", {"at_start", "by_event"},
+           "at_start: the motion's expressions are of the run's time t; by_event: the wall rests until an event's "
+           "start_wall_motion, then moves with its expressions evaluated at the time since that start")
+      .byDefault("at_start");
 }
 
 }  // namespace dpm

@@ -2,6 +2,8 @@
 // A wall: a surface that particles collide with, made of a species. Every wall can move: its body frame
 // translates with a velocity and rotates with an angular velocity about its reference point, both
 // muParser expressions of t. Walls report the force and torque that particles exert on them.
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,7 +37,20 @@ struct WallContact {
 struct WallMotion {
   TimeVector velocity;         // of the reference point
   TimeVector angularVelocity;  // about the reference point
+  // 'motion_starts: by_event': the wall rests until an event's start_wall_motion, then moves with the
+  // expressions evaluated at the time since that start (t - t_start), so a ramp "2*pi*min(t, 1)" ramps from then.
+  bool startsByEvent = false;
   static WallMotion fromParams(const Params& p);  // the keys that declareMotion() adds
+};
+
+// The solid a wall encloses, for the region 'inside_wall' (regions/inside_wall_region.cpp), in the world frame
+// at the wall's pose when it was asked (the region does not follow a moving wall).
+struct WallSolid {
+  // Negative inside, positive outside, never larger in magnitude than the distance to the surface.
+  std::function<double(const Vec3&)> signedDistance;
+  Box bounds;  // a box around the solid; infinite in the directions it is unbounded in
+  // Its exact volume within a box (the domain), where the kind knows it; nullopt otherwise.
+  std::function<std::optional<double>(const Box&)> volumeWithin;
 };
 
 class Wall {
@@ -57,6 +72,15 @@ class Wall {
   // A controller's part of the velocity (protocol/controller.hpp), added to the prescribed one from time t on.
   // Not in the wall's checkpoint state: the controller keeps it and sets it again on restart.
   void setControlledVelocity(const Vec3& v, double t);
+  // The velocities at time t from the motion's expressions (after an event changed a parameter they read).
+  void refreshVelocity(double t);
+  // A wall whose motion starts by an event: when it started (t_start, -1 before); startMotion(t) starts it at t.
+  bool startsByEvent() const { return motion_.startsByEvent; }
+  double motionStart() const { return motionStart_; }
+  void startMotion(double t);
+  void restoreMotionStart(double t) { motionStart_ = t; }  // from a checkpoint (protocol section): -1 or a time
+  // The solid inside the wall, if its kind has one (cylinder, intersection); nullopt otherwise.
+  virtual std::optional<WallSolid> solid() const { return std::nullopt; }
   virtual SurfaceMesh surface(const Box& view) const = 0;
 
   // For the periodic-axis rule (engine/scene_rules.hpp): a wall may meet a periodic axis only if a shift
@@ -88,6 +112,9 @@ class Wall {
   WallMotion motion_;
   Vec3 velocity_, angularVelocity_;
   Vec3 controlled_ = Vec3::Zero();
+  double motionStart_ = -1;  // t_start of a motion that starts by an event; -1 until then
+  Vec3 motionVelocity(double t) const;
+  Vec3 motionAngularVelocity(double t) const;
 };
 
 // Adds the motion keys (velocity, angular_velocity) to a wall's spec.

@@ -49,8 +49,8 @@ class OutputDriver {
   }
   std::vector<std::filesystem::path> finish() {
     std::vector<std::filesystem::path> files;
-    for (auto& out : plan_.outputs)
-      for (auto& f : out->close(sim_)) files.push_back(f);
+    for (std::size_t k = 0; k < plan_.outputs.size(); ++k)
+      for (auto& f : plan_.outputs[k]->close(sim_, sim_.outputEnabled(k))) files.push_back(f);
     return files;
   }
 
@@ -62,8 +62,8 @@ class OutputDriver {
     sim_.recordContacts(needed);
   }
   void writeDue() {
-    for (auto& out : plan_.outputs)
-      if (out->due(sim_)) out->write(sim_);
+    for (std::size_t k = 0; k < plan_.outputs.size(); ++k)
+      if (plan_.outputs[k]->due(sim_) && sim_.outputEnabled(k)) plan_.outputs[k]->write(sim_);
   }
 
   RunPlan& plan_;
