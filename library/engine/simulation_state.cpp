@@ -93,8 +93,8 @@ void Simulation::saveState(BinaryWriter& out) const {
     protocol.put(energy_.gravitySwitch);
     protocol.put<std::uint64_t>(wallOn_.size());
     for (char on : wallOn_) protocol.put<std::uint8_t>(on);
-    // Since the switches of boundaries, inserters and outputs, the parameters and the wall starts (older
-    // checkpoints end above: read back only when present).
+    // Appended later: the switches of boundaries, inserters and outputs, the parameters' values and the walls'
+    // motion starts (older checkpoints end above and are read without them: everything on, as declared).
     for (const auto* on : {&boundaryOn_, &inserterOn_, &outputOn_}) {
       protocol.put<std::uint64_t>(on->size());
       for (char c : *on) protocol.put<std::uint8_t>(c);
