@@ -48,17 +48,22 @@ void installStopHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-// The case as understood (every default written out), with the command-line overrides it includes.
-std::string effectiveCase(const LoadedCase& loaded, const CaseSource& source) {
+// The case as understood (every default written out), with the command-line overrides it includes and the
+// files of other runs its scene was read from (summary.json 'started_from' has the same, docs/protocol.md).
+std::string effectiveCase(const LoadedCase& loaded, const CaseSource& source, const RunPlan& plan) {
   std::string header;
   for (const auto& o : source.overrides) header += "# with --set " + o + "\n";
+  for (const auto& from : plan.startedFrom)
+    header += fmt::format("# started from {} (snapshot {} of {}, t = {} s; the source ended at t = {} s; {})\n",
+                          from.file.string(), from.snapshot, from.snapshots, from.snapshotTime, from.finalTime,
+                          from.checksum);
   return header + effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), source.path);
 }
 
 // What every run writes into its folder before the first step: the case as given and as understood.
-void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source) {
+void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source, const RunPlan& plan) {
   writeFileAtomically(folder / ("case." + source.format), source.text);
-  writeFileAtomically(folder / "run.yaml", effectiveCase(loaded, source));
+  writeFileAtomically(folder / "run.yaml", effectiveCase(loaded, source, plan));
 }
 
 // A restart may change the case (a later end_time, other outputs). The folder keeps the case the run started
@@ -66,7 +71,7 @@ void recordCase(const fs::path& folder, const LoadedCase& loaded, const CaseSour
 // continued from (with a header naming its --set overrides), and run.yaml is the effective case of the latest
 // segment.
 void recordRestartCase(const fs::path& folder, const LoadedCase& loaded, const CaseSource& source,
-                       const CheckpointContents& from) {
+                       const CheckpointContents& from, const RunPlan& plan) {
   const fs::path original = folder / ("case." + source.format);
   if (!fs::exists(original)) {
     writeFileAtomically(original, source.text);
@@ -77,7 +82,7 @@ void recordRestartCase(const fs::path& folder, const LoadedCase& loaded, const C
     writeFileAtomically(folder / "case_history" / fmt::format("case_restart_{:012d}.{}", from.step, source.format),
                         header + source.text);
   }
-  writeFileAtomically(folder / "run.yaml", effectiveCase(loaded, source));
+  writeFileAtomically(folder / "run.yaml", effectiveCase(loaded, source, plan));
 }
 
 // The run folder's lock, or a message naming who holds it (and nothing).
@@ -189,7 +194,7 @@ int restart(const RunArguments& args, double baselineMemoryBytes) {
   options.restart = &checkpoint;
   options.source = CaseSource::read(args.casePath);
   options.source.overrides = args.overrides;
-  recordRestartCase(folder, loaded, options.source, checkpoint);
+  recordRestartCase(folder, loaded, options.source, checkpoint, plan);
   return execute(plan, folder, options,
                  fmt::format("continuing from t = {:.6g} s (step {}) of", checkpoint.time, checkpoint.step));
 }
@@ -219,7 +224,7 @@ int runCommand(const RunArguments& args) {
     RunOptions options = sessionRunOptions(args.session, baseline);
     options.source = CaseSource::read(args.casePath);
     options.source.overrides = args.overrides;
-    recordCase(folder, loaded, options.source);
+    recordCase(folder, loaded, options.source, plan);
     return execute(plan, folder, options, "running");
   });
 }

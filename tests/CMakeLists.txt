@@ -152,6 +152,12 @@ add_test(NAME csv_units
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(csv_units PROPERTIES LABELS "cli" TIMEOUT 120)
 
+# Starting a run from another's hdf5 output: what its folder records (run.yaml, summary.json started_from), read
+# back with h5py and an independent FNV-1a; a pinned checksum, a missing source.
+add_test(NAME start_from_run
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_start_from.py $<TARGET_FILE:dpmapp>)
+set_tests_properties(start_from_run PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # Every test above runs with TMPDIR=<build>/test-tmp, after test_tmp_reset and before test_tmp_clean: ctest
 # adds both to any selection of tests and starts the cleanup only once all of them are done, also under -j.
 get_property(dpm_script_tests DIRECTORY PROPERTY TESTS)

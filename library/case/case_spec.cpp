@@ -25,6 +25,24 @@ Spec simulationSpec() {
          "an overlap above this fraction of the smaller radius stops the run (the contact is too soft)")
       .byDefault("0.5")
       .in(Range{0.0, 1.0, true, false});
+  {
+    Spec overlap("initial_overlap",
+                 "accept particles that overlap at the start: a packing made by another code or with another contact "
+                 "law (force_at_start: zero), or one settled by dpmapp under this case's law (force_at_start: full)");
+    overlap.real("allow", Dimension::none(),
+                 "the largest initial overlap accepted, as a fraction of the smaller radius (of the particle for a "
+                 "wall); a larger one is refused; below 'max_overlap'")
+        .in(Range{0.0, 1.0, true, false});
+    overlap.choice("force_at_start", {"zero", "full"},
+                   "zero: each contact's overlap at t = 0 is an offset its normal force does not count, so the scene "
+                   "starts without a force jump; the offset is kept until the contact opens and follows it down as it "
+                   "opens (it never pushes). full: the overlaps act with the force of the contact law at once (they "
+                   "are the forces that held the packing up in the run that made it)")
+        .byDefault("zero");
+    s.section("initial_overlap", std::move(overlap),
+              "initial overlaps accepted (default: refused, beyond 0.1% of the radius)")
+        .optional();
+  }
   s.choice("neighbour_search", {"auto", "linked_cells", "hierarchical_grid"},
            "how contacts are found; auto takes the hierarchical grid when the largest radius is at least 3 times the "
            "smallest (including particles inserted during the run)")

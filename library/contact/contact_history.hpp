@@ -31,6 +31,7 @@ class ContactHistory {
     std::erase_if(entries_, [step](const auto& kv) { return kv.second.lastStep != step; });
   }
   std::size_t size() const { return entries_.size(); }
+  bool contains(std::uint64_t key) const { return entries_.count(key) != 0; }
   static bool isWallKey(std::uint64_t key) { return key >> 63; }
   template <class Visit>
   void forEach(Visit&& visit) const {

@@ -85,6 +85,16 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   settings.endTime = sim.real("end_time");
   settings.gravity = sim.vector("gravity");
   settings.maxOverlapFraction = sim.real("max_overlap");
+  if (sim.has("initial_overlap")) {
+    const Params& overlap = sim.section("initial_overlap");
+    settings.initialOverlap = overlap.real("allow");
+    settings.offsetInitialOverlaps = overlap.string("force_at_start") == "zero";
+    if (settings.initialOverlap >= settings.maxOverlapFraction)
+      errors.error(overlap.whereOf("allow"), "'allow' (" + formatNumber(settings.initialOverlap) +
+                                                 ") must be below simulation.max_overlap (" +
+                                                 formatNumber(settings.maxOverlapFraction) +
+                                                 "), the overlap that stops the run");
+  }
   const Params& domain = sim.section("domain");
   settings.domain = {domain.vector("min"), domain.vector("max")};
   if ((settings.domain.max.array() <= settings.domain.min.array()).any())
@@ -168,6 +178,11 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
     }
   }
   throwIfAny(errors);
+  plan.startedFrom = context.sources;
+  for (const auto& source : plan.startedFrom)
+    plan.notes.push_back("started from " + source.file.string() + ", snapshot " + std::to_string(source.snapshot) +
+                         " at t = " + formatNumber(source.snapshotTime) + " s (" + std::to_string(source.particles) +
+                         " particles, " + source.checksum + ")");
 
   // What run-time inserters will add: its species and smallest sizes.
   std::vector<std::pair<int, double>> future;
@@ -291,7 +306,9 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   }
   for (auto& inserter : inserters)
     if (inserter->actsDuringRun()) plan.simulation->addDuringRun(std::move(inserter));
-  if (const auto overlap = plan.simulation->largestOverlap(); overlap.relative > kInitialOverlapTolerance) {
+  // Initial overlaps: refused beyond the start-up tolerance, or beyond what simulation.initial_overlap accepts.
+  const double accepted = std::max(settings.initialOverlap, kInitialOverlapTolerance);
+  if (const auto overlap = plan.simulation->largestOverlap(); overlap.relative > accepted) {
     // Name the insertions (and wall) involved, which is what the user can edit.
     auto insertionOf = [&](std::uint64_t id) {
       std::size_t k = 0;
@@ -310,7 +327,12 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
                                        " (line " + std::to_string(root.list("walls")[overlap.wall].where.line) + ")";
     errors.error(insertions[insertionOf(later)].where,
                  "particles overlap at the start: " + what + " overlap by " + formatNumber(overlap.depth) + " m (" +
-                     formatNumber(100 * overlap.relative) + "% of the smaller radius); move them apart or make them smaller");
+                     formatNumber(100 * overlap.relative) + "% of the smaller radius" +
+                     (settings.initialOverlap > 0
+                          ? ", above simulation.initial_overlap.allow = " + formatNumber(100 * settings.initialOverlap) + "%"
+                          : "") +
+                     "); move them apart or make them smaller" +
+                     (settings.initialOverlap > 0 ? "" : ", or accept them with simulation.initial_overlap: {allow: FRACTION}"));
   }
   throwIfAny(errors);
   plan.notes.push_back(std::to_string(count) + " particles, " + std::to_string(plan.simulation->walls().size()) +

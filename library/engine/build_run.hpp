@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "case/load_case.hpp"
+#include "engine/build_context.hpp"
 #include "engine/checkpoint.hpp"
 #include "engine/resource_guard.hpp"
 #include "engine/simulation.hpp"
@@ -20,6 +21,7 @@ struct RunPlan {
   std::vector<std::string> outputTypes;  // the case's type name of each output, to match them on restart
   std::vector<std::unique_ptr<Stage>> stages;
   CheckpointPolicy checkpoints;
+  std::vector<SceneSource> startedFrom;  // other runs' files the scene was read from (from_file on hdf5)
   std::vector<std::string> notes;  // what was chosen, for the log ("time step 1e-6 s = t_c/51")
 };
 

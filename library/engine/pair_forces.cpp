@@ -78,6 +78,7 @@ void Simulation::pairForces(Audit audit) {
   Vec3* __restrict sliding = pairs_.sliding();
   Vec3* __restrict rolling = pairs_.rolling();
   double* __restrict twist = pairs_.twist();
+  double* __restrict offset = pairs_.offsets();  // initial overlaps (simulation.initial_overlap), or nullptr
   const bool spin = Slots::kMaySpin && pairs_.keepsSpinHistory();
   const double dt = settings_.timeStep;
   using CVec = Eigen::Map<const Vec3>;
@@ -98,6 +99,7 @@ void Simulation::pairForces(Audit audit) {
       if (touching[k]) {  // the contact ended
         sliding[k].setZero();
         if (spin) rolling[k].setZero(), twist[k] = 0;
+        if (offset) offset[k] = 0;
         touching[k] = 0;
       }
       continue;
@@ -122,6 +124,11 @@ void Simulation::pairForces(Audit audit) {
     const CVec wi(w + 3 * i), wj(w + 3 * j);
     c.relativeAngularVelocity = wi - wj;
     c.relativeVelocity = CVec(v + 3 * i) - CVec(v + 3 * j) + (c.leverI * wi + c.leverJ * wj).cross(c.normal);
+    if (offset) {  // the law sees the overlap beyond the start's, which the offset follows down (simulation.hpp)
+      const double depth = std::max(c.overlap, 0.0);
+      offset[k] = seedingOffsets_ ? depth : std::min(offset[k], depth);
+      c.overlap -= offset[k];
+    }
     if (needsReducedMass<Slots>(*law)) c.reducedMass = 1.0 / (invMass[i] + invMass[j]);
     if (needsReducedRadius<Slots>(*law)) c.reducedRadius = radius[i] * radius[j] / sum;
     // The state is stored as seen from the smaller id; seen from the other body only the sliding spring

@@ -128,6 +128,15 @@ std::filesystem::path writeRunSummary(const std::filesystem::path& folder, const
       {"case_overrides", overrides}};
   summary["files"] = files;
   summary["files"].push_back("summary.json");
+  if (!plan.startedFrom.empty()) {  // the other runs' files the scene was read from (docs/protocol.md)
+    json sources = json::array();
+    for (const auto& source : plan.startedFrom)
+      sources.push_back({{"path", source.file.string()}, {"snapshot", source.snapshot},
+                         {"snapshots_in_file", source.snapshots}, {"snapshot_time", source.snapshotTime},
+                         {"final_time", source.finalTime}, {"checksum", source.checksum},
+                         {"particles", source.particles}});
+    summary["started_from"] = sources;
+  }
   if (const Protocol* protocol = sim.protocol()) {  // what the events and controllers did (docs/protocol.md)
     json events = json::array(), controllers = json::array();
     for (const auto& e : protocol->events()) events.push_back({{"name", e.name}, {"fired", e.fired}});

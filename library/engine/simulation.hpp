@@ -39,6 +39,15 @@ struct SimulationSettings {
   // An overlap beyond this fraction of the smaller radius stops the run: the contact is far too soft
   // for the impact (particles would pass through each other), and the results would be silently wrong.
   double maxOverlapFraction = 0.5;
+  // Initial overlaps accepted up to this fraction of the smaller radius (simulation.initial_overlap; 0: none,
+  // beyond the start-up tolerance). With `offsetInitialOverlaps` each contact overlapping at the start keeps that
+  // overlap as an offset which its normal force does not count, F = F(overlap - offset), so that a packing made
+  // with another contact law starts without a force jump. The offset is kept until the contact opens, and
+  // follows it down as it opens (offset = min(offset, overlap)): it never grows, so it never pushes, and a
+  // contact that has opened once is an ordinary one. Stored only when asked for. Without it the overlaps act
+  // in full (a packing settled by dpmapp under the same law, whose overlaps are the forces that hold it up).
+  double initialOverlap = 0;
+  bool offsetInitialOverlaps = false;
   // Neighbour search: linked cells, or a hierarchical grid for polydisperse packings.
   bool hierarchicalGrid = false;
   // Verlet skin: pairs closer than contact + skin are listed and the list is kept until a particle has
@@ -209,6 +218,11 @@ class Simulation {
               const Vec3& force);
   [[noreturn]] void tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const;
   void wallForces();
+  // Initial overlaps (SimulationSettings::offsetInitialOverlaps): the offsets of the touching pairs by id pair, put
+  // back into a rebuilt list; and a wall contact's offset, updated for its overlap now.
+  std::unordered_map<std::uint64_t, double> pairOffsets(const std::vector<std::uint64_t>& ids) const;
+  void restorePairOffsets(const std::unordered_map<std::uint64_t, double>& offsets);
+  double wallOffset(std::uint64_t key, double overlap);
 
   SimulationSettings settings_;
   SpeciesTable species_;
@@ -216,6 +230,8 @@ class Simulation {
   std::vector<std::unique_ptr<Wall>> walls_;
   ParticleStore particles_;
   ContactHistory history_;  // wall contacts; particle pairs keep theirs in pairs_
+  std::unordered_map<std::uint64_t, double> wallOffsets_;  // initial overlaps of wall contacts, by history key
+  bool seedingOffsets_ = false;  // the first force computation records the initial overlaps as offsets
   ContactEnergyTally tally_;    // this force computation's contact energies (energy audit only)
   ContactEnergyLedger ledger_;  // their running totals
   PairList pairs_;

@@ -1,6 +1,7 @@
 // Simulation::saveState / restoreState: the evolving state of a run for checkpoints. The case rebuilds
 // everything else (species, laws, wall shapes and motions, settings), so a checkpoint stays small and a
 // restart reads the physics from the same case the run started with.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -35,6 +36,26 @@ void restoreParts(BinaryReader& in, const char* name, std::vector<std::unique_pt
     one.expectEnd();
   }
   all.expectEnd();
+}
+
+// Initial overlap offsets by contact key, in key order (equal states give equal bytes).
+void saveOffsets(BinaryWriter& out, const std::unordered_map<std::uint64_t, double>& offsets) {
+  std::vector<std::pair<std::uint64_t, double>> sorted(offsets.begin(), offsets.end());
+  std::sort(sorted.begin(), sorted.end());
+  out.put<std::uint64_t>(sorted.size());
+  for (const auto& [key, offset] : sorted) out.put(key), out.put(offset);
+}
+
+std::unordered_map<std::uint64_t, double> restoreOffsets(BinaryReader& in) {
+  const auto n = in.getCount(in.remaining() / 16, "overlap offsets for the data left");
+  std::unordered_map<std::uint64_t, double> offsets;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const auto key = in.get<std::uint64_t>();
+    const double offset = in.get<double>();
+    if (!(offset > 0) || !std::isfinite(offset)) in.fail("an overlap offset is not a positive number");
+    if (!offsets.emplace(key, offset).second) in.fail("overlap offset " + std::to_string(key) + " is listed twice");
+  }
+  return offsets;
 }
 
 // The energy audit's totals, in checkpoint order (pointers to const for a const ledger).
@@ -100,6 +121,12 @@ void Simulation::saveState(BinaryWriter& out) const {
     for (const double* e : auditedEnergies(ledger_)) audit.put(*e);
     audit.put<std::uint8_t>(ledger_.started);
     out.putSection("energy_audit", audit);
+  }
+  if (settings_.offsetInitialOverlaps) {  // the same case writes and reads it
+    BinaryWriter overlaps;
+    saveOffsets(overlaps, pairOffsets(particles_.id));
+    saveOffsets(overlaps, wallOffsets_);
+    out.putSection("initial_overlaps", overlaps);
   }
   if (leftDomain_ > 0) {  // optional, last: checkpoints of runs where none left (and older ones) lack it
     BinaryWriter exits;
@@ -190,6 +217,13 @@ void Simulation::restoreState(BinaryReader& in) {
     ledger.started = audit.get<std::uint8_t>() != 0;
     audit.expectEnd();
   }
+  std::unordered_map<std::uint64_t, double> pairOffsetsRead, wallOffsetsRead;
+  if (settings_.offsetInitialOverlaps) {
+    BinaryReader overlaps = in.section("initial_overlaps");
+    pairOffsetsRead = restoreOffsets(overlaps);
+    wallOffsetsRead = restoreOffsets(overlaps);
+    overlaps.expectEnd();
+  }
   std::uint64_t leftDomain = 0;
   if (in.remaining() > 0) {
     BinaryReader exits = in.section("domain_exits");
@@ -229,6 +263,9 @@ void Simulation::restoreState(BinaryReader& in) {
   std::copy(reference.begin(), reference.end(), particles_.position.begin());
   makeGhosts();
   listPairs(pairStates);
+  restorePairOffsets(pairOffsetsRead);
+  wallOffsets_ = std::move(wallOffsetsRead);
+  seedingOffsets_ = false;  // recorded at the start of the run that was saved
   std::copy(now.begin(), now.end(), particles_.position.begin());
   updateGhosts();
   rebuilds_ = rebuilds;

@@ -16,8 +16,8 @@ constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8;
 
 // Every byte step is a bijection of the running value, so any single changed byte changes the result;
 // random damage goes undetected with probability 2^-64.
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t running) {
+  std::uint64_t h = running;
   for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
   return h;
 }

@@ -34,8 +34,10 @@ struct CheckpointContents {
 };
 
 std::string encodeCheckpoint(const CheckpointContents& contents);
-// FNV-1a, 64 bit: the checkpoint's checksum, and `dpmapp inspect`'s digest of a state.
-std::uint64_t fnv1a64(std::string_view bytes);
+// FNV-1a, 64 bit: the checkpoint's checksum, and `dpmapp inspect`'s digest of a state. `running` continues
+// the hash of earlier bytes (a file read in pieces: io/file_checksum.hpp).
+constexpr std::uint64_t kFnv1a64Basis = 0xcbf29ce484222325ULL;
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t running = kFnv1a64Basis);
 // `name` is used in messages. Throws FormatError. `verifyChecksum` is false only for the fuzzer, so that it
 // reaches the section parser.
 CheckpointContents decodeCheckpoint(std::string_view bytes, const std::string& name, bool verifyChecksum = true);

@@ -97,6 +97,16 @@ Hdf5File Hdf5File::openForAppend(const std::filesystem::path& path) {
   return f;
 }
 
+Hdf5File Hdf5File::openForReading(const std::filesystem::path& path) {
+  silenceHdf5();
+  const H5Handle access = unlockedAccess();
+  H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.get()), H5Fclose);
+  Hdf5File f(path, H5Handle());
+  if (!file.valid()) f.fail("cannot open");
+  f.file_ = std::move(file);
+  return f;
+}
+
 void Hdf5File::flushAndClose() {
   if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
   if (!file_.close()) fail("cannot close");
@@ -258,6 +268,54 @@ std::uint64_t Hdf5File::seriesLength(hid_t parent, const std::string& name) cons
   if (!space.valid() || H5Sget_simple_extent_ndims(space.get()) != 1 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
     throw RunError("dataset '" + name + "' in HDF5 file '" + path_.string() + "' is not a 1-D series");
   return dims[0];
+}
+
+std::uint64_t Hdf5File::rowsOf(hid_t group, const std::string& name, std::uint64_t columns) const {
+  const H5Handle d = openDataset(group, name);
+  const H5Handle space(H5Dget_space(d.get()), H5Sclose);
+  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  hsize_t dims[2] = {0, 0};
+  if (rank != (columns > 1 ? 2 : 1) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 ||
+      (columns > 1 && dims[1] != columns))
+    throw RunError("dataset '" + name + "' in HDF5 file '" + path_.string() + "' does not have the shape (n" +
+                   (columns > 1 ? ", " + std::to_string(columns) : std::string()) + ")");
+  return dims[0];
+}
+
+void Hdf5File::readArray(hid_t group, const std::string& name, hid_t memoryType, void* data, std::uint64_t rows) const {
+  const H5Handle d = openDataset(group, name);
+  // HDF5 converts the stored type to the memory type (values that do not fit fail the read).
+  if (rows > 0 && H5Dread(d.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail("cannot read dataset '" + name + "' in");
+}
+
+std::vector<double> Hdf5File::readReals(hid_t group, const std::string& name, std::uint64_t columns) const {
+  const std::uint64_t rows = rowsOf(group, name, columns);
+  std::vector<double> values(rows * columns);
+  readArray(group, name, H5T_NATIVE_DOUBLE, values.data(), rows);
+  return values;
+}
+
+std::vector<std::int32_t> Hdf5File::readInt32s(hid_t group, const std::string& name) const {
+  const std::uint64_t rows = rowsOf(group, name, 1);
+  std::vector<std::int32_t> values(rows);
+  readArray(group, name, H5T_NATIVE_INT32, values.data(), rows);
+  return values;
+}
+
+std::vector<Vec3> Hdf5File::readVectors(hid_t group, const std::string& name) const {
+  const std::vector<double> flat = readReals(group, name, 3);
+  std::vector<Vec3> values(flat.size() / 3);
+  for (std::size_t k = 0; k < values.size(); ++k) values[k] = Vec3(flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]);
+  return values;
+}
+
+double Hdf5File::realAttribute(hid_t object, const std::string& name) const {
+  const H5Handle a(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail("cannot find attribute '" + name + "' in");
+  double value = 0;
+  if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &value) < 0) fail("cannot read attribute '" + name + "' in");
+  return value;
 }
 
 void Hdf5File::appendValue(hid_t parent, const std::string& name, hid_t memoryType, const void* value) const {

@@ -42,6 +42,7 @@ class Hdf5File {
  public:
   static Hdf5File create(const std::filesystem::path& path);  // replaces any file of that name
   static Hdf5File openForAppend(const std::filesystem::path& path);
+  static Hdf5File openForReading(const std::filesystem::path& path);  // read only (from_file reads a run's output)
   // H5Fflush and H5Fclose: after this the file on disk holds everything written so far.
   void flushAndClose();
 
@@ -72,6 +73,13 @@ class Hdf5File {
   void writeVectors(hid_t group, const std::string& name, const std::vector<Vec3>& values, const std::string& unit,
                     const std::string& description) const;
 
+  // A dataset read whole, converted to the memory type: n values, or n x 3 flattened row by row for vectors
+  // (`columns` 1 or 3: a dataset of another shape is refused).
+  std::vector<double> readReals(hid_t group, const std::string& name, std::uint64_t columns = 1) const;
+  std::vector<std::int32_t> readInt32s(hid_t group, const std::string& name) const;
+  std::vector<Vec3> readVectors(hid_t group, const std::string& name) const;
+  double realAttribute(hid_t object, const std::string& name) const;
+
   // 1-D datasets that grow by one value per snapshot (/time, /step).
   void createSeries(hid_t parent, const std::string& name, hid_t fileType, const std::string& unit,
                     const std::string& description) const;
@@ -88,6 +96,8 @@ class Hdf5File {
   Hdf5File(std::filesystem::path path, H5Handle file) : path_(std::move(path)), file_(std::move(file)) {}
   void writeArray(hid_t group, const std::string& name, hid_t fileType, hid_t memoryType, const void* data,
                   std::uint64_t rows, std::uint64_t columns, const std::string& unit, const std::string& description) const;
+  void readArray(hid_t group, const std::string& name, hid_t memoryType, void* data, std::uint64_t rows) const;
+  std::uint64_t rowsOf(hid_t group, const std::string& name, std::uint64_t columns) const;
   void appendValue(hid_t parent, const std::string& name, hid_t memoryType, const void* value) const;
   void setScalarAttribute(hid_t object, const std::string& name, hid_t fileType, hid_t memoryType,
                           const void* value) const;

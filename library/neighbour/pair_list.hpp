@@ -2,7 +2,8 @@
 // The Verlet list: every pair of particles closer than their contact distance plus a skin, found once by
 // the cell search and then reused for many steps, until some particle has moved more than half the skin.
 // Each pair carries its contact history, so the force loop reads it in place: no hash lookup per contact.
-// The rolling and twist springs are stored only when a law of the scene has them (pay for what is used).
+// The rolling and twist springs are stored only when a law of the scene has them (pay for what is used), and
+// the overlap offsets only when the case accepts initial overlaps (simulation.initial_overlap).
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,7 @@ class PairList {
 
   void keepSpinHistory(bool on) { spin_ = on; }
   bool keepsSpinHistory() const { return spin_; }
+  void keepOverlapOffsets(bool on) { offsets_ = on; }
   void clear() {
     first.clear();
     second.clear();
@@ -36,6 +38,7 @@ class PairList {
     sliding_.assign(n, Vec3::Zero());
     rolling_.assign(spin_ ? n : 0, Vec3::Zero());
     twist_.assign(spin_ ? n : 0, 0.0);
+    offset_.assign(offsets_ ? n : 0, 0.0);
   }
   std::size_t size() const { return first.size(); }
 
@@ -54,11 +57,16 @@ class PairList {
   Vec3* sliding() { return sliding_.data(); }
   Vec3* rolling() { return rolling_.data(); }
   double* twist() { return twist_.data(); }
+  // The overlap each pair had at the start, which its normal force does not count (SimulationSettings::offsetInitialOverlaps);
+  // nullptr when the case accepts no initial overlap.
+  double* offsets() { return offsets_ ? offset_.data() : nullptr; }
+  const double* offsets() const { return offsets_ ? offset_.data() : nullptr; }
 
  private:
   bool spin_ = true;
+  bool offsets_ = false;
   std::vector<Vec3> sliding_, rolling_;
-  std::vector<double> twist_;
+  std::vector<double> twist_, offset_;
 };
 
 }  // namespace dpm

@@ -110,11 +110,16 @@ std::string effectiveCaseYaml(const Node& tree, const Spec& root, const Catalog&
 
 std::string caseFileNamedIn(const std::string& effectiveYaml) {
   const std::string prefix = "# " + std::string(kHeaderBefore);
-  const std::string firstLine = effectiveYaml.substr(0, effectiveYaml.find('\n'));
-  if (firstLine.rfind(prefix, 0) != 0 || firstLine.size() < prefix.size() + kHeaderAfter.size() ||
-      firstLine.compare(firstLine.size() - kHeaderAfter.size(), kHeaderAfter.size(), kHeaderAfter) != 0)
-    return "";
-  return firstLine.substr(prefix.size(), firstLine.size() - prefix.size() - kHeaderAfter.size());
+  // The header may follow other comment lines that run.yaml puts first ('# with --set', '# started from').
+  for (std::size_t start = 0; start < effectiveYaml.size() && effectiveYaml[start] == '#';) {
+    const std::size_t end = std::min(effectiveYaml.find('\n', start), effectiveYaml.size());
+    const std::string line = effectiveYaml.substr(start, end - start);
+    if (line.rfind(prefix, 0) == 0 && line.size() >= prefix.size() + kHeaderAfter.size() &&
+        line.compare(line.size() - kHeaderAfter.size(), kHeaderAfter.size(), kHeaderAfter) == 0)
+      return line.substr(prefix.size(), line.size() - prefix.size() - kHeaderAfter.size());
+    start = end + 1;
+  }
+  return "";
 }
 
 }  // namespace dpm

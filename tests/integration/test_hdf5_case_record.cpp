@@ -22,6 +22,9 @@ TEST(CaseRecord, EffectiveCaseNamesItsCaseFile) {
   const LoadedCase loaded = loadCase(file.string());
   const std::string effective = effectiveCaseYaml(loaded.tree, caseSpec(), catalog(), file.string());
   EXPECT_EQ(caseFileNamedIn(effective), file.string());
+  // run.yaml puts its '--set' and 'started from' lines before the header.
+  EXPECT_EQ(caseFileNamedIn("# with --set simulation.end_time=1\n# started from /a/particles.h5 (...)\n" + effective),
+            file.string());
   EXPECT_EQ(caseFileNamedIn("simulation: {end_time: 1}\n"), "") << "no header: no path";
   EXPECT_EQ(caseFileNamedIn(""), "");
 }
