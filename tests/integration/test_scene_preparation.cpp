@@ -131,7 +131,7 @@ TEST(ScenePreparation, RecordsWhereTheRunStartedFrom) {
   EXPECT_EQ(s.file, fs::absolute(source().file()).lexically_normal());
   EXPECT_EQ(s.snapshot, 2u);
   EXPECT_EQ(s.snapshots, 5u);
-  EXPECT_DOUBLE_EQ(s.snapshotTime, 500 * 2e-5);  // step 500
+  EXPECT_NEAR(s.snapshotTime, 500 * 2e-5, 1e-15);  // step 500 (the time is a sum of steps: round-off)
   EXPECT_DOUBLE_EQ(s.finalTime, source().plan.simulation->time());
   EXPECT_EQ(s.checksum, fileChecksum(source().file()));
   EXPECT_EQ(s.particles, source().plan.simulation->particles().mobile());
