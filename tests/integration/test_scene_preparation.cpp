@@ -6,8 +6,8 @@
 // - the record (RunPlan::startedFrom, summary.json 'started_from') names the file, the snapshot, its time, the
 //   source's final time and the file's checksum; the checksum is FNV-1a 64, checked against its published test
 //   vectors; a 'checksum' key that does not match the file is refused;
-// - a missing file, a snapshot index out of range, a species the case does not declare and HDF5-only keys on a
-//   CSV table are clear errors at the key.
+// - a missing file, a snapshot index out of range, a species the case does not declare, an HDF5 file that is not
+//   a dpmapp output and HDF5-only keys on a CSV table are clear errors at the key.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -17,6 +17,7 @@
 #include "case_helpers.hpp"
 #include "engine/run_summary.hpp"
 #include "io/file_checksum.hpp"
+#include "io/hdf5_file.hpp"
 #include "output_driver.hpp"
 
 namespace dpm {
@@ -198,6 +199,11 @@ TEST(ScenePreparation, ProblemsAreNamedAtTheKey) {
   std::string csv = targetCase(", snapshot: 1");
   csv.replace(csv.find(source().file().string()), source().file().string().size(), (folder.path() / "table.csv").string());
   EXPECT_NE(message(csv).find("'snapshot' is for an HDF5 source"), std::string::npos) << message(csv);
+  // An HDF5 file that is not a dpmapp output (no format attribute): refused, saying what it needs.
+  Hdf5File::create(folder.path() / "other.h5").flushAndClose();
+  std::string other = targetCase("");
+  other.replace(other.find(source().file().string()), source().file().string().size(), (folder.path() / "other.h5").string());
+  EXPECT_NE(message(other).find("is an HDF5 file but not a dpmapp snapshot file"), std::string::npos) << message(other);
 }
 
 }  // namespace
