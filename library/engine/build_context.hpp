@@ -31,6 +31,12 @@ class BuildContext {
   std::size_t wallCount = 0;  // set once the walls are built (for components that name a wall by index)
   // The case's measurements (name, SI unit), set once they are built, for the measurement_series output.
   std::vector<std::pair<std::string, std::string>> measurementColumns;
+  // What measurements ask of the engine: the contacts' energy audit (elastic_energy), the contacts recorded in
+  // every force computation (stress).
+  bool energyAudit = false;
+  bool recordContacts = false;
+  // The types of the case's 'motions', in order, for the components that name a motion by index (an actuator).
+  std::vector<std::string> motionTypes;
 };
 
 inline std::size_t BuildContext::wallIndex(const Params& p, const std::string& key) const {

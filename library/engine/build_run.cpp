@@ -112,6 +112,7 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   settings.topology = context.topology;
   auto walls = buildAll<Wall>(root.list("walls"), context, errors);
   context.wallCount = walls.size();
+  for (const auto& m : root.list("motions")) context.motionTypes.push_back(m.type);
   auto protocol = buildProtocol(root, context, errors);
   auto inserters = buildAll<Inserter>(root.list("particles"), context, errors);
   auto motions = buildAll<HeldMotion>(root.list("motions"), context, errors);
@@ -124,8 +125,11 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
                                                 "species: " + item.string("species") + "}]");
   plan.outputs = buildAll<Output>(root.list("outputs"), context, errors);
   for (const auto& o : root.list("outputs")) plan.outputTypes.push_back(o.type);
-  // The energy balance needs the contacts' own account of what they store and dissipate.
-  settings.energyAudit = std::count(plan.outputTypes.begin(), plan.outputTypes.end(), "energy_balance") > 0;
+  // The energy balance needs the contacts' own account of what they store and dissipate, and so does the
+  // elastic_energy measurement; a stress measurement needs the contacts of every force computation.
+  settings.energyAudit =
+      std::count(plan.outputTypes.begin(), plan.outputTypes.end(), "energy_balance") > 0 || context.energyAudit;
+  settings.recordContactsAlways = context.recordContacts;
   {
     const Params& c = root.section("checkpoint");
     plan.checkpoints.enabled = c.boolean("enabled");

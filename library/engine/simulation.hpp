@@ -50,6 +50,8 @@ struct SimulationSettings {
   // Tally what the contacts store and dissipate, by mechanism (contact_energy.hpp); the general kernel then
   // runs with the audit compiled in. Asked for by an energy_balance output.
   bool energyAudit = false;
+  // Record the contacts of every force computation, not only those an output writes (a stress measurement).
+  bool recordContactsAlways = false;
   // Sort the owned particles by cell every this many list rebuilds (0: never).
   std::uint64_t sortEveryRebuilds = 10;
   // Checked when the neighbour list is rebuilt (a particle is then at most half the skin further out).
@@ -103,6 +105,7 @@ class Simulation {
   bool wallEnabled(std::size_t wall) const { return wallOn_.empty() || wallOn_[wall]; }
   void setGravity(const Vec3& gravity);
   void setControlledWallVelocity(std::size_t wall, const Vec3& v) { walls_.at(wall)->setControlledVelocity(v, time_); }
+  void setControlledMotionSpeed(std::size_t motion, double speed) { motions_.at(motion)->setControlledSpeed(speed); }
   // Returns how many it removed; like a boundary's, they are counted in removed() by the run-time changes that
   // called it (applyRunTimeChanges), and only there may it be called.
   template <class Inside>
@@ -138,7 +141,7 @@ class Simulation {
   std::string contactKernelName() const;  // which compiled force kernel the particle pairs use
   // Contacts of the last force computation, if recording was asked for before it (outputs that write
   // contacts ask before the steps they write; recording costs a copy per contact, so it is off otherwise).
-  void recordContacts(bool on) { recording_ = on; }
+  void recordContacts(bool on) { recording_ = on || settings_.recordContactsAlways; }
   const std::vector<ContactRecord>& contactRecords() const { return records_; }
   // Candidate pairs the neighbour search has proposed so far (its work, independent of the machine).
   std::uint64_t candidatePairs() const { return candidatePairs_; }
@@ -245,7 +248,7 @@ class Simulation {
   std::size_t inserted_ = 0, removed_ = 0, leftDomain_ = 0;
   std::uint64_t candidatePairs_ = 0;
   EnergyBalance energy_;  // accumulated terms; `now` is filled in on request
-  bool recording_ = false;
+  bool recording_ = settings_.recordContactsAlways;
   std::vector<ContactRecord> records_;
 };
 

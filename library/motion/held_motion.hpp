@@ -30,6 +30,9 @@ class HeldMotion {
   // The velocities at time t of a particle at its present position (before the first force computation).
   virtual void setVelocity(ParticleStore& p, std::size_t i, double t) const = 0;
   virtual std::string describe() const = 0;  // for the build summary
+  // A controller's output in place of the prescribed speed, from the next step on (a conveyor's belt speed;
+  // protocol/controller.cpp checks at build time that the motion is one that has a speed).
+  virtual void setControlledSpeed(double) {}
   // Checkpoints: what the motion itself remembers (a rigid body's reference point and orientation).
   virtual void saveState(BinaryWriter&) const {}
   virtual void restoreState(BinaryReader&) {}

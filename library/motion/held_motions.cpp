@@ -1,6 +1,7 @@
 // The held motions a case can name (kind 'motion'): fixed, rigid (translation and rotation of the whole
 // group, as walls move) and conveyor (a belt along a direction, wrapping around).
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "core/diagnostics.hpp"
 #include "core/text.hpp"
@@ -81,8 +82,8 @@ class ConveyorMotion final : public HeldMotion {
   }
   bool moves() const override { return true; }
   void begin(double t, double dt) override {
-    shift_ = dt * speed_(t + 0.5 * dt) * direction_;
-    velocity_ = speed_(t + dt) * direction_;
+    shift_ = dt * speedAt(t + 0.5 * dt) * direction_;
+    velocity_ = speedAt(t + dt) * direction_;
   }
   void move(ParticleStore& p, std::size_t i) const override {
     Vec3& x = p.position[i];
@@ -95,10 +96,12 @@ class ConveyorMotion final : public HeldMotion {
     p.angularVelocity[i].setZero();
   }
   void setVelocity(ParticleStore& p, std::size_t i, double t) const override {
-    p.velocity[i] = speed_(t) * direction_;
+    p.velocity[i] = speedAt(t) * direction_;
     p.angularVelocity[i].setZero();
   }
   std::string describe() const override { return "conveyor along " + formatVector(direction_); }
+  // A controller's speed replaces 'speed' (the checkpoint does not carry it: the protocol sets it again).
+  void setControlledSpeed(double speed) override { controlled_ = speed; }
 
  private:
   Vec3 direction_;
@@ -106,6 +109,9 @@ class ConveyorMotion final : public HeldMotion {
   bool wraps_ = false;
   double wrapFrom_ = 0, wrapTo_ = 0;
   Vec3 shift_ = Vec3::Zero(), velocity_ = Vec3::Zero();
+  std::optional<double> controlled_;
+
+  double speedAt(double t) const { return controlled_ ? *controlled_ : speed_(t); }
 };
 
 void declareSpecies(Spec& s) {

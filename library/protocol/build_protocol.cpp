@@ -49,6 +49,19 @@ Spec controllerSpec() {
       .byDefault("0");
   s.real("integral", Dimension::none(), "I: actuator units per measurement unit and second").byDefault("0");
   s.real("derivative", Dimension::none(), "D: actuator units per measurement unit per second").byDefault("0");
+  {
+    Spec scales("gain_scales", "reference scales that make P, I and D dimensionless (protocol/controller.hpp)");
+    scales.real("measurement", Dimension::none(), "a reference value of the measurement (its SI unit), e.g. the target")
+        .in(Range::positive());
+    scales.real("actuator", Dimension::none(), "the actuator's reference range (its SI unit), e.g. its largest output")
+        .in(Range::positive());
+    scales.real("time", Dimension::Time(), "a reference time, e.g. the response time of what is controlled")
+        .in(Range::positive());
+    s.section("gain_scales", std::move(scales),
+              "with it, P, I and D are dimensionless numbers: the law uses P a/m, I a/(m T) and D a T/m, with m, a, T "
+              "the scales of the measurement, actuator and time")
+        .optional();
+  }
   s.reals("limits", Dimension::none(), "[low, high]: the actuator's range (in its SI unit)").optional().count(2);
   s.integer("every_steps", "apply the law every this many steps").byDefault("1").in(Range::positive());
   s.component("actuator", "actuator", "what the law drives");
@@ -120,6 +133,13 @@ std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& contex
     c.proportional = item.real("proportional");
     c.integral = item.real("integral");
     c.derivative = item.real("derivative");
+    if (item.has("gain_scales")) {  // dimensionless gains: back to physical ones once, here
+      const Params& g = item.section("gain_scales");
+      const double m = g.real("measurement"), a = g.real("actuator"), time = g.real("time");
+      c.proportional *= a / m;
+      c.integral *= a / (m * time);
+      c.derivative *= a * time / m;
+    }
     if (item.has("limits")) {
       c.low = item.reals("limits")[0], c.high = item.reals("limits")[1];
       if (!(c.high > c.low)) errors.error(item.whereOf("limits"), "'limits' is [low, high] with high > low");

@@ -54,10 +54,36 @@ class WallVelocity final : public Actuator {
   Vec3 direction_;
 };
 
+// A conveyor's belt speed (motion/held_motions.cpp) is u from the next step on, in place of its 'speed'.
+class ConveyorSpeed final : public Actuator {
+ public:
+  explicit ConveyorSpeed(std::size_t motion) : motion_(motion) {}
+  void set(Simulation& s, double u) const override { s.setControlledMotionSpeed(motion_, u); }
+  std::string describe() const override { return "motions[" + std::to_string(motion_) + "] belt speed"; }
+
+ private:
+  std::size_t motion_;
+};
+
 }  // namespace
 
 void registerActuators(Catalog& catalog) {
   catalog.kind("actuator", "what a controller drives");
+  {
+    Spec s("conveyor_speed", "the belt speed of a conveyor motion, in place of its 'speed' once the controller has "
+                             "run (a moving-bed channel's belt), m/s");
+    s.integer("motion", "the conveyor, by its index in 'motions' (from 0)").in(Range::nonNegative());
+    Factory<Actuator>::add(catalog, "actuator", std::move(s), [](const Params& p, BuildContext& c) -> std::unique_ptr<Actuator> {
+      const auto motion = static_cast<std::size_t>(p.integer("motion"));
+      if (motion >= c.motionTypes.size())
+        throw CaseError(p.whereOf("motion"), "there is no motion " + std::to_string(motion) + ": the case has " +
+                                                 std::to_string(c.motionTypes.size()) + " motions (indices from 0)");
+      if (c.motionTypes[motion] != "conveyor")
+        throw CaseError(p.whereOf("motion"), "motions[" + std::to_string(motion) + "] is a '" + c.motionTypes[motion] +
+                                                 "' motion, not a conveyor: only a conveyor has a belt speed to set");
+      return std::make_unique<ConveyorSpeed>(motion);
+    });
+  }
   Spec s("wall_velocity", "the velocity of a wall along a direction, added to its prescribed motion (a servo lid)");
   declareWallIndex(s);
   s.vector("direction", Dimension::none(), "the direction of the controlled velocity (normalised)");

@@ -1,9 +1,10 @@
 #pragma once
 // Controllers: a PID law from a measured quantity and its target (an expression of t) to an actuator, such as
-// the velocity of a wall (a servo lid holding a pressure) or, later, a belt's speed or a box's strain rate.
+// the velocity of a wall (a servo lid holding a pressure) or a conveyor's belt speed.
 //   e = target(t) - measured,   u = P e + I \int e dt + D de/dt,   clamped to [limit_low, limit_high].
 // Gains are physical: P in actuator units per measurement unit (m/s per N for a lid), I per second more, D per
-// second less. The integral stops growing while the output is clamped (no wind-up). The law runs at the end of
+// second less; or, with `gain_scales` {measurement: m, actuator: a, time: T}, dimensionless numbers p, i, d for
+// P = p a/m, I = i a/(m T), D = d a T/m (converted once, at build time: the law is the same). The integral stops growing while the output is clamped (no wind-up). The law runs at the end of
 // each `every_steps`-th step on the finished state, and its output acts from the next step on.
 #include <memory>
 #include <string>

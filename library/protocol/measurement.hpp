@@ -6,6 +6,8 @@
 
 namespace dpm {
 
+class BinaryReader;
+class BinaryWriter;
 class Catalog;
 class Simulation;
 
@@ -14,6 +16,9 @@ class Measurement {
   virtual ~Measurement() = default;
   virtual double value(const Simulation& s) const = 0;
   virtual std::string unit() const = 0;  // SI, for the series' header
+  // A measurement over an interval (mass_flux) remembers its last evaluation; the checkpoint carries it.
+  virtual void saveState(BinaryWriter&) const {}
+  virtual void restoreState(BinaryReader&) {}
 };
 
 void registerMeasurements(Catalog& catalog);

@@ -1,5 +1,6 @@
-// The measurement types (kind 'measurement'). Each is over the free particles (held ones are scenery), of
-// the species listed (all when none are), and, where it takes one, inside a box.
+// The measurement types (kind 'measurement') of the particles' state. Each is over the free particles (held
+// ones are scenery), of the species listed (all when none are), and, where it takes one, inside a region.
+// Those of the contacts are in contact_measurements.cpp, those of a flow's front and flux in flow_measurements.cpp.
 #include <algorithm>
 #include <limits>
 
@@ -10,36 +11,12 @@
 #include "regions/region.hpp"
 #include "regions/region_key.hpp"
 #include "protocol/measurement.hpp"
+#include "protocol/measurement_parts.hpp"
 #include "params/common_specs.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
 namespace {
-
-// Which particles a measurement counts: by species (all if none are named) and, optionally, inside a region.
-class Selection {
- public:
-  Selection(const Params& p, BuildContext& context) {
-    if (p.has("species"))
-      for (const auto& name : p.strings("species")) species_.push_back(context.species.index(name));
-    if (p.has("region")) region_ = makeRegion(p.section("region"), context);
-  }
-  template <class Visit>
-  void forEach(const Simulation& s, Visit&& visit) const {
-    const auto& p = s.particles();
-    for (std::size_t i = 0; i < p.mobile(); ++i) {
-      if (!species_.empty() && std::find(species_.begin(), species_.end(), p.species[i]) == species_.end()) continue;
-      if (region_ && !region_->contains(p.position[i])) continue;
-      visit(i);
-    }
-  }
-
- private:
-  std::vector<int> species_;
-  std::unique_ptr<const Region> region_;
-};
-
-int axisOf(const Params& p) { return p.string("component")[0] - 'x'; }
 
 class KineticEnergy final : public Measurement {
  public:
@@ -73,23 +50,29 @@ class Count final : public Measurement {
   bool mass_;
 };
 
+// The centre of the selected particles' mass, or of their volume (`weight: volume`, which differs from the
+// mass's where species' densities differ); with `velocity`, the velocity of that centre.
 class CentreOfMass final : public Measurement {
  public:
-  CentreOfMass(const Params& p, BuildContext& c) : selection_(p, c), axis_(axisOf(p)) {}
+  CentreOfMass(const Params& p, BuildContext& c, bool velocity)
+      : selection_(p, c), axis_(axisOf(p)), byVolume_(p.has("weight") && p.string("weight") == "volume"),
+        velocity_(velocity) {}
   double value(const Simulation& s) const override {
     const auto& p = s.particles();
-    double moment = 0, mass = 0;
+    double moment = 0, weight = 0;
     selection_.forEach(s, [&](std::size_t i) {
-      moment += p.mass(i) * p.position[i][axis_];
-      mass += p.mass(i);
+      const double w = byVolume_ ? p.radius[i] * p.radius[i] * p.radius[i] : p.mass(i);  // 4 pi / 3 cancels
+      moment += w * (velocity_ ? p.velocity[i] : p.position[i])[axis_];
+      weight += w;
     });
-    return mass > 0 ? moment / mass : std::numeric_limits<double>::quiet_NaN();
+    return weight > 0 ? moment / weight : std::numeric_limits<double>::quiet_NaN();
   }
-  std::string unit() const override { return "m"; }
+  std::string unit() const override { return velocity_ ? "m/s" : "m"; }
 
  private:
   Selection selection_;
   int axis_;
+  bool byVolume_, velocity_;
 };
 
 // The front of a flow: the largest coordinate along an axis of any selected particle's centre.
@@ -125,6 +108,8 @@ class WallLoad final : public Measurement {
   bool torque_;
 };
 
+}  // namespace
+
 void declareSelection(Spec& s) {
   s.references("species", "species", "only particles of these species (default: every free particle)").optional();
   regionKey(s, "region", "only particles whose centre is in this region (default: all)").optional();
@@ -135,8 +120,6 @@ void declareName(Spec& s) {
 }
 
 void declareComponent(Spec& s) { s.choice("component", {"x", "y", "z"}, "which component"); }
-
-}  // namespace
 
 void registerMeasurements(Catalog& catalog) {
   catalog.kind("measurement", "a named quantity of the run, for event conditions and the measurement_series output");
@@ -165,12 +148,26 @@ void registerMeasurements(Catalog& catalog) {
     });
   }
   {
-    Spec s("centre_of_mass", "one coordinate of the centre of mass of the free particles selected, m (NaN if none)");
+    Spec s("centre_of_mass", "one coordinate of the centre of mass (or of volume) of the free particles selected, m "
+                             "(NaN if none)");
+    declareName(s);
+    declareSelection(s);
+    declareComponent(s);
+    s.choice("weight", {"mass", "volume"}, "the centre of the particles' mass, or of their volume (which differs "
+                                           "when the species' densities differ)")
+        .byDefault("mass");
+    Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
+      return std::make_unique<CentreOfMass>(p, c, false);
+    });
+  }
+  {
+    Spec s("mean_velocity", "one component of the velocity of the centre of mass of the free particles selected "
+                            "(their mass-weighted mean velocity), m/s (NaN if none)");
     declareName(s);
     declareSelection(s);
     declareComponent(s);
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
-      return std::make_unique<CentreOfMass>(p, c);
+      return std::make_unique<CentreOfMass>(p, c, true);
     });
   }
   {
@@ -194,6 +191,8 @@ void registerMeasurements(Catalog& catalog) {
       return std::make_unique<WallLoad>(p, c.wallIndex(p), torque);
     });
   }
+  registerContactMeasurements(catalog);
+  registerFlowMeasurements(catalog);
 }
 
 }  // namespace dpm

@@ -64,6 +64,7 @@ void Protocol::saveState(BinaryWriter& out) const {
   out.put<std::uint64_t>(pending_.size());
   for (const auto k : pending_) out.put<std::uint32_t>(k);
   for (const auto& c : controllers_) c.saveState(out);
+  for (const auto& m : measurements_) m->saveState(out);
 }
 
 void Protocol::reapplyControllers(Simulation& s) const {
@@ -88,6 +89,7 @@ void Protocol::restoreState(BinaryReader& in) {
     pending_.push_back(index);
   }
   for (auto& c : controllers_) c.restoreState(in);
+  for (auto& m : measurements_) m->restoreState(in);
 }
 
 }  // namespace dpm

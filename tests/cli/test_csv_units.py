@@ -26,7 +26,7 @@ sys.path.insert(0, str(ROOT / "python"))
 from dpmapp.csv_units import DOCUMENTED_UNITS  # noqa: E402
 
 HEADER_CELL = re.compile(r"^(?P<name>[a-z][a-z0-9_]*) \[(?P<unit>[^\[\]]+)\]$")
-SI_UNITS = {"1", "s", "m", "m/s", "rad/s", "N", "N m", "J", "kg"}
+SI_UNITS = {"1", "s", "m", "m/s", "rad/s", "N", "N m", "J", "kg", "kg/s", "Pa"}
 
 CASE = """simulation: {end_time: 0.002 s, time_step: 1e-5 s, gravity: [0, 0, -9.81],
              domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}}
@@ -40,10 +40,16 @@ measurements:
   - {name: floor_force, type: wall_force, wall: 0, component: z}
   - {name: n, type: count}
   - {name: floor_torque, type: wall_torque, wall: 0, component: x}
+  - {name: stored, type: elastic_energy}
+  - {name: pressure, type: stress, component: zz, region: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}}
+  - {name: flux, type: mass_flux, point: [0, 0, 0.001], normal: [0, 0, 1]}
+  - {name: front, type: front_position, component: z, bin_axis: x, bin_width: 2 mm}
+  - {name: vz, type: mean_velocity, component: z}
 outputs:
 """
 # The measurement_series' columns are the case's measurements, with each type's unit (protocol/measurements.cpp).
-MEASURED = {"ke": "J", "floor_force": "N", "n": "1", "floor_torque": "N m"}
+MEASURED = {"ke": "J", "floor_force": "N", "n": "1", "floor_torque": "N m", "stored": "J", "pressure": "Pa",
+            "flux": "kg/s", "front": "m", "vz": "m/s"}
 
 
 def csv_output_types():
