@@ -83,7 +83,8 @@ TEST(Measurements, AStressCountsTheKineticPartAboutTheMeanVelocity) {
 }
 
 // Two columns of three beads 2 mm apart moving down at 0.1 m/s without gravity, 1.3 mm above the plane z = 0:
-// every 200 steps (0.02 s, one spacing) exactly one bead of each column crosses it.
+// every 200 steps (0.02 s, one spacing) exactly one bead of each column crosses it. The window is a thin box
+// about the plane around one column: what counts is where a path meets the plane, not where the bead is now.
 std::string fluxCase() {
   std::string particles = "particles:\n";
   for (const char* x : {"0", "0.01"})
@@ -93,7 +94,7 @@ std::string fluxCase() {
   return scene("1e-4 s", "[0, 0, 0]", "{type: linear_spring_dashpot, stiffness: 0.1}",  // soft: they never touch
                particles + "measurements:\n  - {name: down, type: mass_flux, point: [0, 0, 0], normal: [0, 0, 1]}\n"
                            "  - {name: window, type: mass_flux, point: [0, 0, 0], normal: [0, 0, -1], "
-                           "region: {min: [-0.005, -0.005, -0.005], max: [0.005, 0.005, 0.005]}}\n");
+                           "region: {min: [-0.005, -0.005, -0.1 mm], max: [0.005, 0.005, 0.1 mm]}}\n");
 }
 
 TEST(Measurements, TheMassFluxThroughAPlaneIsTheMassCrossedOverTheInterval) {
