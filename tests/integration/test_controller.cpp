@@ -178,6 +178,21 @@ TEST(Controller, AConveyorSpeedDrivesABeadOnTheBeltToItsTarget) {
     ASSERT_EQ(p.velocity[i].x(), output) << "a held bead is not at the belt's speed";
 }
 
+TEST(Controller, ACheckpointWhileTheBeltIsDrivenContinuesBitForBit) {
+  // The belt's controlled speed is not in the motion's state: the protocol sets it again from the controller's
+  // output on restart (Protocol::reapplyControllers).
+  const std::string yaml = conveyorCase();
+  RunPlan straight = test::planFromYaml("conveyor_restart", yaml);
+  const std::string end = test::stateAfter(*straight.simulation, 3000);
+  RunPlan first = test::planFromYaml("conveyor_restart", yaml);
+  const std::string middle = test::stateAfter(*first.simulation, 1500);
+  ASSERT_GT(first.simulation->protocol()->controllers()[0].output, 0.0);
+  RunPlan second = test::planFromYaml("conveyor_restart", yaml);
+  BinaryReader in(middle, "state");
+  second.simulation->restoreState(in);
+  EXPECT_TRUE(test::stateAfter(*second.simulation, 3000) == end);
+}
+
 TEST(Controller, ABadConveyorActuatorIsNamed) {
   const auto message = [](const std::string& from, const std::string& to) {
     std::string yaml = conveyorCase();
