@@ -66,6 +66,12 @@ class BuildContext {
   std::vector<std::pair<std::string, std::string>> measurementColumns;
   // The files of other runs the insertions started from, filled in as they are built.
   std::vector<SceneSource> sources;
+  // What measurements ask of the engine: the contacts' energy audit (elastic_energy), the contacts recorded in
+  // every force computation (stress).
+  bool energyAudit = false;
+  bool recordContacts = false;
+  // The types of the case's 'motions', in order, for the components that name a motion by index (an actuator).
+  std::vector<std::string> motionTypes;
 };
 
 inline std::size_t BuildContext::wallIndex(const Params& p, const std::string& key) const {

@@ -147,6 +147,7 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   auto motions = buildAll<HeldMotion>(root.list("motions"), context, errors);
   context.outputCount = root.list("outputs").size();
   checkParameters(root, errors);
+  for (const auto& m : root.list("motions")) context.motionTypes.push_back(m.type);
   auto protocol = buildProtocol(root, context, errors);
   const std::vector<std::int16_t> motionOfSpecies = heldSpecies(root.list("motions"), species, errors);
   for (const auto& item : root.list("particles"))  // a bed is generated, not settled: it must not move under a flow
@@ -157,8 +158,11 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
                                                 "species: " + item.string("species") + "}]");
   plan.outputs = buildAll<Output>(root.list("outputs"), context, errors);
   for (const auto& o : root.list("outputs")) plan.outputTypes.push_back(o.type);
-  // The energy balance needs the contacts' own account of what they store and dissipate.
-  settings.energyAudit = std::count(plan.outputTypes.begin(), plan.outputTypes.end(), "energy_balance") > 0;
+  // The energy balance needs the contacts' own account of what they store and dissipate, and so does the
+  // elastic_energy measurement; a stress measurement needs the contacts of every force computation.
+  settings.energyAudit =
+      std::count(plan.outputTypes.begin(), plan.outputTypes.end(), "energy_balance") > 0 || context.energyAudit;
+  settings.recordContactsAlways = context.recordContacts;
   {
     const Params& c = root.section("checkpoint");
     plan.checkpoints.enabled = c.boolean("enabled");
