@@ -80,7 +80,7 @@ class FileInsertion final : public Inserter {
     }
   }
 
-  PlannedParticles planned() const override { return {static_cast<double>(rows_.size()), where_, basis_}; }
+  PlannedParticles planned() const override { return {static_cast<double>(rows_.size()), where_, basis_, std::nullopt, {}}; }
   void insert(ParticleStore& particles, BuildContext& context) override {
     for (const Row& r : rows_) {
       const auto i = particles.addOwned(r.x, r.v, r.radius, context.species[r.species].density, r.species);

@@ -164,7 +164,7 @@ class SingleParticle final : public Inserter {
                                   describeBox(context.domain) +
                                   "; move it or enlarge 'simulation.domain'");
   }
-  PlannedParticles planned() const override { return {1, where_, "one particle"}; }
+  PlannedParticles planned() const override { return {1, where_, "one particle", std::nullopt, {}}; }
   void insert(ParticleStore& particles, BuildContext& context) override {
     const auto i = particles.addOwned(position_, velocity_, radius_, context.species[species_].density, species_);
     particles.angularVelocity[i] = angularVelocity_;
@@ -194,7 +194,7 @@ class LatticeInserter final : public Inserter {
   PlannedParticles planned() const override {
     double sites = static_cast<double>(basis().size());
     for (int a = 0; a < 3; ++a) sites *= cellsAlong(a);
-    return {sites, spacingWhere_, "lattice sites"};
+    return {sites, spacingWhere_, "lattice sites", std::nullopt, {}};
   }
 
   void insert(ParticleStore& particles, BuildContext& context) override {
@@ -258,7 +258,7 @@ class RandomBoxInserter final : public Inserter {
                                        formatNumber(100 * kRandomCloseFraction) +
                                        "%); lower 'count' or enlarge the region");
   }
-  PlannedParticles planned() const override { return {static_cast<double>(count_), countWhere_, "'count'"}; }
+  PlannedParticles planned() const override { return {static_cast<double>(count_), countWhere_, "'count'", std::nullopt, {}}; }
 
   void insert(ParticleStore& particles, BuildContext& context) override {
     const std::size_t first = particles.owned();

@@ -134,7 +134,7 @@ class RoughBase final : public Inserter {
     const auto [a0, a1, b0, b1] = surface_->ranges();
     const double r = radius_->smallest(), area = (a1 - a0) * (b1 - b0) * surface_->areaFactor(r);
     const double perLayer = arrangement_ == "random" ? coverage_ * area / (kPi * r * r) : area / (spacing_ * spacing_) * 2;
-    return {perLayer * static_cast<double>(layers_) + 1, where_, "bed area over particle area"};
+    return {perLayer * static_cast<double>(layers_) + 1, where_, "bed area over particle area", std::nullopt, {}};
   }
 
   void insert(ParticleStore& particles, BuildContext& context) override {

@@ -39,4 +39,19 @@ inline std::vector<WallContact> contactsOf(const Wall& wall, const Vec3& x, doub
   return out;
 }
 
+// The head of the protocol tests' small scenes, up to and including "particles:": one species g (2500 kg/m^3),
+// a linear law (e = 0.5, t_c = 1 ms), a 2 m box about the origin under gravity -9.81 z. The caller appends the
+// particle entries and the rest (walls, events, controllers...).
+inline std::string boxSceneHead(const std::string& endTime, const std::string& timeStep) {
+  return "simulation:\n  end_time: " + endTime + "\n  time_step: " + timeStep + R"(
+  domain: {min: [-1, -1, -1], max: [1, 1, 1]}
+  gravity: [0, 0, -9.81]
+species:
+  - {name: g, density: 2500}
+contact_laws:
+  - normal: {type: linear_spring_dashpot, restitution: 0.5, contact_duration: 1e-3 s}
+particles:
+)";
+}
+
 }  // namespace dpm::test

@@ -77,17 +77,7 @@ TEST(Controller, BadControllersAreNamed) {
 TEST(Controller, TheIntegralTermIsTheIntegralOfTheError) {
   // An I-only law on a count that stays 1 with target 3: e = 2 in every step, so after k steps the output is
   // I e k dt = I e t. With dt = 2^-14 s and I = 0.5 every sum is exact in binary: equal, not near.
-  const std::string yaml = R"(simulation:
-  end_time: 0.1 s
-  time_step: 6.103515625e-5 s
-  domain: {min: [-1, -1, -1], max: [1, 1, 1]}
-  gravity: [0, 0, -9.81]
-species:
-  - {name: g, density: 2500}
-contact_laws:
-  - normal: {type: linear_spring_dashpot, restitution: 0.5, contact_duration: 1e-3 s}
-particles:
-  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
+  const std::string yaml = test::boxSceneHead("0.1 s", "6.103515625e-5 s") + R"(  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
 walls:
   - {type: plane, species: g, point: [0, 0, -0.9], normal: [0, 0, 1]}
 measurements:

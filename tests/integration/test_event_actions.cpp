@@ -19,17 +19,7 @@ namespace {
 constexpr double kDt = 1e-4;
 
 std::string caseWith(const std::string& particles, const std::string& rest, const std::string& end = "0.05 s") {
-  return R"(simulation:
-  end_time: )" + end + R"(
-  time_step: 1e-4 s
-  domain: {min: [-1, -1, -1], max: [1, 1, 1]}
-  gravity: [0, 0, -9.81]
-species:
-  - {name: g, density: 2500}
-contact_laws:
-  - normal: {type: linear_spring_dashpot, restitution: 0.5, contact_duration: 1e-3 s}
-particles:
-)" + particles + rest;
+  return test::boxSceneHead(end, "1e-4 s") + particles + rest;
 }
 
 const std::string kOneParticle = "  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}\n";

@@ -15,17 +15,7 @@ namespace {
 constexpr double kG = 9.81, kDt = 1e-4;
 
 std::string fallCase(const std::string& protocol, const std::string& walls = "") {
-  return R"(simulation:
-  end_time: 0.05 s
-  time_step: 1e-4 s
-  domain: {min: [-1, -1, -1], max: [1, 1, 1]}
-  gravity: [0, 0, -9.81]
-species:
-  - {name: g, density: 2500}
-contact_laws:
-  - normal: {type: linear_spring_dashpot, restitution: 0.5, contact_duration: 1e-3 s}
-particles:
-  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
+  return test::boxSceneHead("0.05 s", "1e-4 s") + R"(  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
 )" + walls + protocol;
 }
 
