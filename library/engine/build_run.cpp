@@ -133,6 +133,7 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
       }
     } catch (const CaseError& e) {
       for (const auto& d : e.diagnostics().items()) errors.error(d.where, d.message);
+      context.runBoundaryOf.back() = 0;  // the run stops at this error: no second message about switching it
     }
   }
   settings.topology = context.topology;

@@ -13,7 +13,10 @@ struct ContactRecord {
   int wall = -1;             // wall index (0-based), or -1 between two particles
   Vec3 point;                // contact point (midway into the overlap)
   Vec3 normal;               // unit, from `first` towards `second` (or the wall)
-  double overlap = 0;        // m, negative within an adhesion range
+  double overlap = 0;        // m, negative within an adhesion range; beyond the start's offset (below)
+  // m: the part of the overlap that simulation.initial_overlap's offset takes out of the force law, 0 without it.
+  // The centres are r1 + r2 - overlap - startOffset apart (what a stress measurement's branch vector needs).
+  double startOffset = 0;
   Vec3 normalForce;          // on `first`, N (the component along the normal)
   Vec3 tangentialForce;      // on `first`, N (the rest)
 };

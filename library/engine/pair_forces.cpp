@@ -155,7 +155,10 @@ void Simulation::pairForces(Audit audit) {
     if (spin) rolling[k] = stored.rolling, twist[k] = stored.twist;
     MVec(f + 3 * i) += r.force;
     MVec(t + 3 * i) += r.torqueI;
-    if (recording_) record(id[i], id[j], -1, CVec(x + 3 * i) + c.leverI * c.normal, c, r.force);
+    if (recording_) {
+      record(id[i], id[j], -1, CVec(x + 3 * i) + c.leverI * c.normal, c, r.force);
+      if (offset) records_.back().startOffset = offset[k];
+    }
     if (const std::size_t o = reactionTo[k]; o != PairList::kNoReaction) {
       MVec(f + 3 * o) -= r.force;
       MVec(t + 3 * o) += r.torqueJ;

@@ -505,7 +505,7 @@ void Simulation::wallForces() {
 void Simulation::record(std::uint64_t first, std::uint64_t second, int wall, const Vec3& point,
                         const ContactGeometry& c, const Vec3& force) {
   const Vec3 normalForce = force.dot(c.normal) * c.normal;
-  records_.push_back({first, second, wall, point, c.normal, c.overlap, normalForce, force - normalForce});
+  records_.push_back({first, second, wall, point, c.normal, c.overlap, 0.0, normalForce, force - normalForce});
 }
 
 void Simulation::tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const {

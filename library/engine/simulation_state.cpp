@@ -221,7 +221,11 @@ void Simulation::restoreState(BinaryReader& in) {
       std::vector<char>* into[] = {&boundaryOn, &inserterOn, &outputOn};
       for (int s = 0; s < 3; ++s) {
         const auto n = protocol.get<std::uint64_t>();
-        if (n != 0 && n != counts[s]) protocol.fail(std::string("the switches are for another number of ") + what[s]);
+        if (n != 0 && n != counts[s])
+          protocol.fail(std::string("the checkpoint's event switches are for another number of ") + what[s] +
+                        (s == 2 ? " (an event had switched an output off or on: a restart of such a run keeps the case's "
+                                  "'outputs' list; restart from a checkpoint before the switch to change it)"
+                                : ""));
         for (std::uint64_t k = 0; k < n; ++k) into[s]->push_back(static_cast<char>(protocol.get<std::uint8_t>() != 0));
       }
       const auto n = protocol.get<std::uint64_t>();

@@ -4,6 +4,8 @@
 #include <array>
 #include <cctype>
 
+#include <muParser.h>
+
 #include "core/units.hpp"
 #include "params/node.hpp"
 
@@ -31,9 +33,12 @@ std::string parameterNameProblem(const std::string& name) {
       "t",    "step", "particles", "pi",   "e",    "sin",  "cos",   "tan",   "asin", "acos",
       "atan", "sinh", "cosh",      "tanh", "asinh", "acosh", "atanh", "log2", "log10", "log",
       "ln",   "exp",  "sqrt",      "sign", "rint", "abs",  "min",   "max",   "sum",  "avg"};
-  for (const char* taken : kTaken)
-    if (name == taken)
-      return "the name '" + name + "' is taken by expressions (t, step, particles, the constants pi and e, and "
+  // muParser's own list too, so that a function of another muParser version (atan2 in 2.3.3) is not missed.
+  static const mu::Parser probe;
+  const bool isFunction = probe.GetFunDef().count(name) > 0;
+  const bool isVariable = std::find(kTaken.begin(), kTaken.end(), name) != kTaken.end();
+  if (isFunction || isVariable)
+    return "the name '" + name + "' is taken by expressions (t, step, particles, the constants pi and e, and "
              "muParser's functions)";
   return "";
 }

@@ -61,7 +61,7 @@ class Stress final : public Measurement {
       if (c.wall < 0) {  // a periodic partner is recorded by id, not its image's position: the branch from the geometry
         const auto second = index.find(c.second);
         if (!second) continue;
-        branch = -(p.radius[*first] + p.radius[*second] - c.overlap) * c.normal;
+        branch = -(p.radius[*first] + p.radius[*second] - c.overlap - c.startOffset) * c.normal;
       }
       const Vec3 force = c.normalForce + c.tangentialForce;
       sum += 0.5 * (branch[a_] * force[b_] + branch[b_] * force[a_]);

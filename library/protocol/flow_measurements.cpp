@@ -1,5 +1,6 @@
 // The measurements of a flow: the mass flux through a plane and the shape of a flow's front.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -24,8 +25,12 @@ class MassFlux final : public Measurement {
  public:
   MassFlux(const Params& p, BuildContext& c)
       : selection_(p, c), point_(p.vector("point")), normal_(p.vector("normal").normalized()),
-        // a longer move between two evaluations is a wrap across a periodic face, not a flow
-        longestMove_(0.5 * c.domain.size().minCoeff()) {}
+        size_(c.domain.size()), periodic_(c.topology.periodic) {
+    // Along a periodic axis the plane has images one period apart; a path crosses as many of them as the
+    // integer part of its distance along the normal, in periods, changes by (periodAlongNormal_ > 0).
+    for (int a = 0; a < 3; ++a)
+      if (periodic_[static_cast<std::size_t>(a)] && normal_[a] != 0) periodAlongNormal_ = size_[a];
+  }
 
   double value(const Simulation& s) const override {
     if (started_ && s.steps() == lastStep_) return lastValue_;
@@ -39,10 +44,22 @@ class MassFlux final : public Measurement {
       now.emplace(p.id[i], x);
       const auto before = last_.find(p.id[i]);
       if (before == last_.end()) continue;
-      const double from = (before->second - point_).dot(normal_), to = (x - point_).dot(normal_);
-      if ((from < 0) == (to < 0) || (x - before->second).norm() > longestMove_) continue;
-      if (!selection_.inRegion(before->second + from / (from - to) * (x - before->second))) continue;
-      crossed += to >= 0 ? p.mass(i) : -p.mass(i);
+      // The path between the two evaluations: the shortest one across periodic faces (a wrap is not a flow).
+      Vec3 move = x - before->second;
+      for (int a = 0; a < 3; ++a)
+        if (periodic_[static_cast<std::size_t>(a)]) move[a] -= size_[a] * std::round(move[a] / size_[a]);
+      const double from = (before->second - point_).dot(normal_), to = from + move.dot(normal_);
+      double planes = (from < 0) == (to < 0) ? 0.0 : (to >= 0 ? 1.0 : -1.0);  // crossings, signed
+      double at = 0;  // the signed distance of the plane crossed from `point`, along the normal
+      if (periodAlongNormal_ > 0) {
+        const double a0 = std::floor(from / periodAlongNormal_), a1 = std::floor(to / periodAlongNormal_);
+        planes = a1 - a0;
+        at = std::max(a0, a1) * periodAlongNormal_;
+      }
+      if (planes == 0) continue;
+      const Vec3 crossing = before->second + (at - from) / (to - from) * move - at * normal_;
+      if (!selection_.inRegion(crossing)) continue;
+      crossed += planes * p.mass(i);
     }
     lastValue_ = started_ ? crossed / (s.time() - lastTime_) : 0.0;
     last_ = std::move(now);
@@ -82,7 +99,9 @@ class MassFlux final : public Measurement {
  private:
   Selection selection_;
   Vec3 point_, normal_;
-  double longestMove_;
+  Vec3 size_;                           // the domain's, for the periodic axes
+  std::array<bool, 3> periodic_;
+  double periodAlongNormal_ = 0;        // the plane images' spacing, with the normal along a periodic axis
   // State (checkpointed): the positions and time of the last evaluation.
   mutable std::unordered_map<std::uint64_t, Vec3> last_;
   mutable double lastTime_ = 0, lastValue_ = 0;
@@ -154,7 +173,17 @@ void registerFlowMeasurements(Catalog& catalog) {
     s.vector("point", Dimension::Length(), "a point on the plane");
     s.vector("normal", Dimension::none(), "the plane's normal, the direction counted positive (normalised)");
     Factory<Measurement>::add(catalog, "measurement", std::move(s), [](const Params& p, BuildContext& c) {
-      if (!(p.vector("normal").norm() > 0)) throw CaseError(p.whereOf("normal"), "the normal must not be zero");
+      const Vec3 n = p.vector("normal");
+      if (!(n.norm() > 0)) throw CaseError(p.whereOf("normal"), "the normal must not be zero");
+      int periodicAxes = 0, oblique = 0;
+      for (int a = 0; a < 3; ++a) {
+        periodicAxes += c.topology.periodic[static_cast<std::size_t>(a)] && n[a] != 0;
+        oblique += n[a] != 0;
+      }
+      if (periodicAxes > 0 && oblique > 1)
+        throw CaseError(p.whereOf("normal"), "a plane with a periodic axis in its normal must be normal to that axis "
+                                             "(its images one period apart would otherwise not be planes of the "
+                                             "domain): give a coordinate direction");
       return std::make_unique<MassFlux>(p, c);
     });
   }

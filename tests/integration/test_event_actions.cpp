@@ -11,6 +11,7 @@
 
 #include "case_helpers.hpp"
 #include "engine/run_loop.hpp"
+#include "expr/parameters.hpp"
 #include "io/binary_stream.hpp"
 
 namespace dpm {
@@ -219,3 +220,10 @@ TEST(EventActions, BadActionsAreNamed) {
 
 }  // namespace
 }  // namespace dpm
+
+// A parameter may not take a name expressions already use: muParser's own function list is asked, so that the
+// functions of the installed version (atan2 in muParser 2.3.3, not in the hand-written list) are refused too.
+TEST(Parameters, NamesOfMuParserFunctionsAreTaken) {
+  for (const char* name : {"atan2", "sin", "t", "pi"}) EXPECT_NE(dpm::parameterNameProblem(name), "") << name;
+  for (const char* name : {"v0", "lid_speed", "T2"}) EXPECT_EQ(dpm::parameterNameProblem(name), "") << name;
+}

@@ -66,6 +66,28 @@ TEST(Measurements, TheStressUnderAColumnIsTheWeightAbovePerArea) {
   EXPECT_NEAR(value(s, 2), 0.0, 1e-9 * weight / area);
 }
 
+TEST(Measurements, TheStressBranchIsTheCentresDistanceWhenAStartOffsetTakesPartOfTheOverlap) {
+  // A bead resting on another that it overlaps by delta0 = 0.2 mm at the start (simulation.initial_overlap, force
+  // zero at the start): the spring carries m g with an overlap delta0 + m g / k, so the centres are
+  // l = 2 r - delta0 - m g / k apart, and a box around the contact (no centre inside) reads m g l / V. A branch
+  // taken from the overlap the law sees (without delta0) would be 11% long.
+  const std::string yaml =
+      "simulation:\n  end_time: 1 s\n  time_step: 1e-5 s\n  domain: {min: [-0.05, -0.05, -0.05], max: [0.05, 0.05, 0.05]}\n"
+      "  gravity: [0, 0, -9.81]\n  initial_overlap: {allow: 0.25, force_at_start: zero}\n"
+      "species:\n  - {name: g, density: 2500}\ncontact_laws:\n"
+      "  - normal: {type: linear_spring_dashpot, stiffness: 1000, damping: 0.1}\n"
+      "particles:\n  - {type: particle, species: g, position: [0, 0, 1 mm], radius: 1 mm}\n"
+      "  - {type: particle, species: g, position: [0, 0, 2.8 mm], radius: 1 mm}\n"
+      "walls:\n  - {type: plane, species: g, point: [0, 0, 0], normal: [0, 0, 1]}\n"
+      "measurements:\n  - {name: pair, type: stress, component: zz, region: {min: [-1 mm, -1 mm, 1.2 mm], max: [1 mm, 1 mm, 2.6 mm]}}\n";
+  RunPlan plan = test::planFromYaml("stress_offset", yaml);
+  Simulation& s = *plan.simulation;
+  stepTo(s, 5000);
+  const double weight = beadMass(2500, 1e-3) * kG, branch = 2e-3 - 0.2e-3 - weight / 1000;
+  const double volume = 2e-3 * 2e-3 * 1.4e-3, expected = weight * branch / volume;
+  EXPECT_NEAR(value(s, 0), expected, 1e-4 * expected);
+}
+
 TEST(Measurements, AStressCountsTheKineticPartAboutTheMeanVelocity) {
   // Two beads apart, no gravity, no contacts: velocities +v and -v along x about a mean of (0, 0, u): sigma_xx =
   // 2 m v^2 / V exactly, sigma_zz = 0 (the common drift u is not a stress).
@@ -112,6 +134,44 @@ TEST(Measurements, TheMassFluxThroughAPlaneIsTheMassCrossedOverTheInterval) {
   }
   stepTo(s, 800);
   EXPECT_EQ(value(s, 0), 0.0) << "all beads are through";
+}
+
+TEST(Measurements, AMassFluxCountsAWrapAcrossAPeriodicFaceAndLongMovesOnClosedAxes) {
+  // No gravity, periodic in x: a bead at x = 45 mm moving at +0.1 m/s crosses the face x = +-50 mm at t = 0.05 s;
+  // a plane on the face (at -50 mm, the image of +50 mm) counts it once: m / 0.1 s over the first 0.1 s. Another
+  // bead moves 40 mm along z through z = 0 in the same 0.1 s in a domain only 100 mm tall: a closed axis has no
+  // limit on a move's length. A plane at x = 0 is crossed by neither.
+  const std::string yaml = scene(
+      "1e-5 s", "[0, 0, 0]", "{type: linear_spring_dashpot, stiffness: 10, damping: 1e-3}",
+      "boundaries:\n  - {type: periodic, axis: x}\n"
+      "particles:\n  - {type: particle, species: g, position: [0.045, 0, 0.03], radius: 0.5 mm, velocity: [0.1, 0, 0]}\n"
+      "  - {type: particle, species: g, position: [0.01, 0.02, -0.02], radius: 0.5 mm, velocity: [0, 0, 0.4]}\n"
+      "measurements:\n  - {name: face, type: mass_flux, point: [-0.05, 0, 0], normal: [1, 0, 0]}\n"
+      "  - {name: middle, type: mass_flux, point: [0, 0, 0], normal: [1, 0, 0]}\n"
+      "  - {name: up, type: mass_flux, point: [0, 0, 0], normal: [0, 0, 1]}\n");
+  RunPlan plan = test::planFromYaml("mass_flux_periodic", yaml);
+  Simulation& s = *plan.simulation;
+  s.ensureForces();
+  for (std::size_t k = 0; k < 3; ++k) value(s, k);
+  stepTo(s, 10000);
+  const double m = beadMass(2500, 0.5e-3), rate = m / (10000 * 1e-5);
+  EXPECT_NEAR(value(s, 0), rate, 1e-9 * rate);
+  EXPECT_EQ(value(s, 1), 0.0);
+  EXPECT_NEAR(value(s, 2), rate, 1e-9 * rate);
+}
+
+TEST(Measurements, AMassFluxPlaneObliqueToAPeriodicAxisIsRefused) {
+  const std::string yaml = scene(
+      "1e-5 s", "[0, 0, 0]", "{type: linear_spring_dashpot, stiffness: 10, damping: 1e-3}",
+      "boundaries:\n  - {type: periodic, axis: x}\n"
+      "particles:\n  - {type: particle, species: g, position: [0, 0, 0], radius: 0.5 mm}\n"
+      "measurements:\n  - {name: f, type: mass_flux, point: [0, 0, 0], normal: [1, 0, 1]}\n");
+  try {
+    test::planFromYaml("mass_flux_oblique", yaml);
+    FAIL() << "an oblique plane across a periodic axis must be refused";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("normal to that axis"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Measurements, AMassFluxIntervalSpanningACheckpointContinuesBitForBit) {
