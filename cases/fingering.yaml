@@ -30,8 +30,11 @@
 # Size and cost: REDUCED. W = 8 across, a reservoir 3 long (settled depth ~1.4 = 7 d_L), a runout of 22,
 # t = 42 (35 after the release): 15,500 free + 2,900 held grains, 42,000 steps, 7.7e8 particle-steps. Measured
 # here (2 shared cores, `time`): 11 min 21 s wall beside a compile, 10 min 8 s alone (9 min 50 s CPU), 1.1-1.3e6
-# particle-steps/s (the contacts with rolling resistance take the general contact kernel; the control without
-# rolling resistance, on the compiled kernel: 8 min 21 s wall, 1.54e6 particle-steps/s).
+# particle-steps/s (measured when the contacts with rolling resistance took the general contact kernel; the
+# control without rolling resistance, on a compiled kernel: 8 min 21 s wall, 1.54e6 particle-steps/s). They now
+# have a compiled kernel of their own (the same numbers bit for bit); the first 9 s measured side by side on a
+# loaded machine: 85 s CPU general, 82 s compiled, 66 s compiled with simulation.neighbour_skin: 0.03 (6.6 steps
+# per list rebuild by default in the dam break, 21 with it: see summary.json cost.neighbour_list).
 # What it shows at this size: strong segregation, a front of large grains, and an avalanche that comes nearly
 # to rest by t = 42 (kinetic energy down 20-fold from its peak) with a front that stays straight: std(x_f)
 # ~2 d_L, the roughness of any front of grains this size, and no fingers (validation/README.md, 'fingering').

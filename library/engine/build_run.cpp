@@ -68,6 +68,22 @@ std::vector<std::int16_t> heldSpecies(const ParamsList& motions, const SpeciesTa
   return of;
 }
 
+// A wall that waits for an event ('motion_starts: by_event') must have one: else it never moves, which is
+// surely not what the case means.
+void checkWallsStartedByEvents(const Params& root, Diagnostics& errors) {
+  std::set<long> started;
+  for (const auto& event : root.list("events"))
+    for (const auto& action : event.list("actions"))
+      if (action.type == "start_wall_motion") started.insert(action.integer("wall"));
+  const ParamsList& walls = root.list("walls");
+  for (std::size_t k = 0; k < walls.size(); ++k)
+    if (walls[k].has("motion_starts") && walls[k].string("motion_starts") == "by_event" &&
+        started.count(static_cast<long>(k)) == 0)
+      errors.error(walls[k].whereOf("motion_starts"),
+                   "walls[" + std::to_string(k) + "] waits for an event to start its motion, but no event has a "
+                   "start_wall_motion action for it: add one, or leave 'motion_starts' out (at_start)");
+}
+
 }  // namespace
 
 RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
@@ -150,6 +166,7 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   checkParameters(root, errors);
   for (const auto& m : root.list("motions")) context.motionTypes.push_back(m.type);
   auto protocol = buildProtocol(root, context, errors);
+  checkWallsStartedByEvents(root, errors);
   const std::vector<std::int16_t> motionOfSpecies = heldSpecies(root.list("motions"), species, errors);
   for (const auto& item : root.list("particles"))  // a bed is generated, not settled: it must not move under a flow
     if (item.type == "rough_base" &&
