@@ -46,6 +46,7 @@ Simulation::Kernel Simulation::chooseKernel() const {
 
 std::string Simulation::contactKernelName() const {
   if (settings_.energyAudit) return "general, with the energy audit (asked for by an energy_balance output)";
+  if (settings_.offsetInitialOverlaps) return "general, with the initial overlaps' offsets (simulation.initial_overlap)";
   switch (chooseKernel()) {
     case Kernel::LinearCoulomb: return "compiled for linear spring-dashpot + Coulomb friction";
     case Kernel::LinearFrictionless: return "compiled for linear spring-dashpot without friction";
@@ -59,7 +60,8 @@ std::string Simulation::contactKernelName() const {
 
 void Simulation::computePairForces() {
   // The audit tallies every contact's stored and dissipated energy (contact_energy.hpp): general kernel only.
-  if (settings_.energyAudit) return pairForces<AnySlots>(TallyContactEnergy{&tally_});
+  if (settings_.energyAudit) return pairForces<AnySlots, TallyContactEnergy, true>(TallyContactEnergy{&tally_});
+  if (settings_.offsetInitialOverlaps) return pairForces<AnySlots, NoAudit, true>();
   switch (kernel_) {
     case Kernel::LinearCoulomb: return pairForces<LinearCoulombSlots>();
     case Kernel::LinearFrictionless: return pairForces<LinearFrictionlessSlots>();
@@ -71,7 +73,7 @@ void Simulation::computePairForces() {
 
 // The arrays are read through restrict-qualified pointers, so that the stores of the forces do not make the
 // compiler reload every array's address for the next pair (as in integration.cpp).
-template <class Slots, class Audit>
+template <class Slots, class Audit, bool kOffsets>
 void Simulation::pairForces(Audit audit) {
   auto& p = particles_;
   const double* __restrict x = flatData(p.position);
@@ -90,7 +92,8 @@ void Simulation::pairForces(Audit audit) {
   Vec3* __restrict sliding = pairs_.sliding();
   Vec3* __restrict rolling = pairs_.rolling();
   double* __restrict twist = pairs_.twist();
-  double* __restrict offset = pairs_.offsets();  // initial overlaps (simulation.initial_overlap), or nullptr
+  // Initial overlaps (simulation.initial_overlap), or nullptr.
+  double* __restrict offset = kOffsets ? pairs_.offsets() : nullptr;
   const bool spin = Slots::kMaySpin && pairs_.keepsSpinHistory();
   const double dt = settings_.timeStep;
   using CVec = Eigen::Map<const Vec3>;
@@ -111,7 +114,8 @@ void Simulation::pairForces(Audit audit) {
       if (touching[k]) {  // the contact ended
         sliding[k].setZero();
         if (spin) rolling[k].setZero(), twist[k] = 0;
-        if (offset) offset[k] = 0;
+        if constexpr (kOffsets)
+          if (offset) offset[k] = 0;
         touching[k] = 0;
       }
       continue;
@@ -136,11 +140,12 @@ void Simulation::pairForces(Audit audit) {
     const CVec wi(w + 3 * i), wj(w + 3 * j);
     c.relativeAngularVelocity = wi - wj;
     c.relativeVelocity = CVec(v + 3 * i) - CVec(v + 3 * j) + (c.leverI * wi + c.leverJ * wj).cross(c.normal);
-    if (offset) {  // the law sees the overlap beyond the start's, which the offset follows down (simulation.hpp)
-      const double depth = std::max(c.overlap, 0.0);
-      offset[k] = seedingOffsets_ ? depth : std::min(offset[k], depth);
-      c.overlap -= offset[k];
-    }
+    if constexpr (kOffsets)
+      if (offset) {  // the law sees the overlap beyond the start's, which the offset follows down (simulation.hpp)
+        const double depth = std::max(c.overlap, 0.0);
+        offset[k] = seedingOffsets_ ? depth : std::min(offset[k], depth);
+        c.overlap -= offset[k];
+      }
     if (needsReducedMass<Slots>(*law)) c.reducedMass = 1.0 / (invMass[i] + invMass[j]);
     if (needsReducedRadius<Slots>(*law)) c.reducedRadius = radius[i] * radius[j] / sum;
     // The state is stored as seen from the smaller id; seen from the other body only the sliding spring
@@ -157,7 +162,8 @@ void Simulation::pairForces(Audit audit) {
     MVec(t + 3 * i) += r.torqueI;
     if (recording_) {
       record(id[i], id[j], -1, CVec(x + 3 * i) + c.leverI * c.normal, c, r.force);
-      if (offset) records_.back().startOffset = offset[k];
+      if constexpr (kOffsets)
+        if (offset) records_.back().startOffset = offset[k];
     }
     if (const std::size_t o = reactionTo[k]; o != PairList::kNoReaction) {
       MVec(f + 3 * o) -= r.force;

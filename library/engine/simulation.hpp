@@ -208,7 +208,9 @@ class Simulation {
   // The force loop over the pair list (pair_forces.cpp), with the kernel chosen for the scene, and the
   // same for one slot set (contact_kernel.hpp: AnySlots or FixedSlots).
   void computePairForces();
-  template <class Slots, class Audit = NoAudit>
+  // kOffsets: the pairs may carry initial-overlap offsets (settings().offsetInitialOverlaps): only the general
+  // kernel is compiled with them, so that the others have none of their code in the pair loop.
+  template <class Slots, class Audit = NoAudit, bool kOffsets = false>
   void pairForces(Audit audit = {});
   // Which compiled kernel the particle pairs use: the one for the slot set of every law between the
   // species present, or the general one.
