@@ -49,7 +49,8 @@ Spec simulationSpec() {
       .byDefault("auto");
   s.choice("contact_kernel", {"auto", "general"},
            "auto: particle pairs use a force kernel compiled for the scene's contact law when one exists (linear "
-           "spring-dashpot with Coulomb friction or without friction; Hertz with Mindlin); general: the kernel that "
+           "spring-dashpot with Coulomb friction or without friction, or with Coulomb friction and spring-dashpot-slider "
+           "rolling resistance; Hertz with Mindlin; not with initial_overlap's offsets); general: the kernel that "
            "reads every slot for each contact. The results are the same bit for bit; 'general' is there to "
            "measure the cost of generality")
       .byDefault("auto");
