@@ -31,15 +31,15 @@ class ContactHistory {
     std::erase_if(entries_, [step](const auto& kv) { return kv.second.lastStep != step; });
   }
   std::size_t size() const { return entries_.size(); }
-  bool contains(std::uint64_t key) const { return entries_.count(key) != 0; }
   static bool isWallKey(std::uint64_t key) { return key >> 63; }
   template <class Visit>
   void forEach(Visit&& visit) const {
     for (const auto& [key, e] : entries_) visit(key, e.state, e.lastStep);
   }
 
-  // Checkpoints: entries in key order, so that equal histories give equal bytes.
-  void saveState(BinaryWriter& out) const {
+  // Checkpoints: entries in key order, so that equal histories give equal bytes. The overlap offsets are
+  // written only by a case that keeps them (simulation.initial_overlap), which then reads them too.
+  void saveState(BinaryWriter& out, bool withOffsets) const {
     std::vector<std::uint64_t> keys;
     keys.reserve(entries_.size());
     for (const auto& [key, entry] : entries_) keys.push_back(key);
@@ -52,11 +52,12 @@ class ContactHistory {
       out.put(e.state.sliding);
       out.put(e.state.rolling);
       out.put(e.state.twist);
+      if (withOffsets) out.put(e.state.overlapOffset);
     }
   }
-  void restoreState(BinaryReader& in) {
-    constexpr std::size_t kEntryBytes = 2 * 8 + 7 * 8;
-    const auto n = in.getCount(in.remaining() / kEntryBytes, "contacts for the data left");
+  void restoreState(BinaryReader& in, bool withOffsets) {
+    const std::size_t entryBytes = 2 * 8 + (withOffsets ? 8 : 7) * 8;
+    const auto n = in.getCount(in.remaining() / entryBytes, "contacts for the data left");
     std::unordered_map<std::uint64_t, Entry> entries;
     entries.reserve(n);
     for (std::uint64_t k = 0; k < n; ++k) {
@@ -66,6 +67,11 @@ class ContactHistory {
       e.state.sliding = in.getVec3();
       e.state.rolling = in.getVec3();
       e.state.twist = in.get<double>();
+      if (withOffsets) {
+        e.state.overlapOffset = in.get<double>();
+        if (!(e.state.overlapOffset >= 0) || !std::isfinite(e.state.overlapOffset))
+          in.fail("contact " + std::to_string(key) + " has an overlap offset that is not a number >= 0");
+      }
       if (!entries.emplace(key, e).second) in.fail("contact " + std::to_string(key) + " is listed twice");
     }
     entries_ = std::move(entries);

@@ -19,7 +19,18 @@ struct ContactState {
   Vec3 sliding = Vec3::Zero();  // tangential spring: displacement of i relative to j at the contact
   Vec3 rolling = Vec3::Zero();  // rolling spring
   double twist = 0;             // torsion spring [rad]
+  // simulation.initial_overlap: the part of the overlap at the start that the normal force does not count. It
+  // follows the overlap down as the contact opens and never grows (startOffset below); not read by the kernel.
+  double overlapOffset = 0;
 };
+
+// The overlap a law sees when the contact keeps the start's overlap as an offset: the offset is the start's
+// overlap (`seeding`: the first force computation) and then min(offset, overlap), so that it never pushes.
+inline double beyondStartOffset(double& offset, double overlap, bool seeding) {
+  const double depth = std::max(overlap, 0.0);
+  offset = seeding ? depth : std::min(offset, depth);
+  return overlap - offset;
+}
 
 struct ContactGeometry {
   Vec3 normal;

@@ -9,6 +9,8 @@ struct Box {
   Vec3 size() const { return max - min; }
   Vec3 centre() const { return 0.5 * (min + max); }
   bool contains(const Vec3& x) const { return (x.array() >= min.array()).all() && (x.array() <= max.array()).all(); }
+  bool contains(const Box& b) const { return contains(b.min) && contains(b.max); }
+  bool hasVolume() const { return (max.array() > min.array()).all(); }
 };
 
 }  // namespace dpm

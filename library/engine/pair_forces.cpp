@@ -140,12 +140,8 @@ void Simulation::pairForces(Audit audit) {
     const CVec wi(w + 3 * i), wj(w + 3 * j);
     c.relativeAngularVelocity = wi - wj;
     c.relativeVelocity = CVec(v + 3 * i) - CVec(v + 3 * j) + (c.leverI * wi + c.leverJ * wj).cross(c.normal);
-    if constexpr (kOffsets)
-      if (offset) {  // the law sees the overlap beyond the start's, which the offset follows down (simulation.hpp)
-        const double depth = std::max(c.overlap, 0.0);
-        offset[k] = seedingOffsets_ ? depth : std::min(offset[k], depth);
-        c.overlap -= offset[k];
-      }
+    if constexpr (kOffsets)  // the law sees the overlap beyond the start's (simulation.hpp)
+      if (offset) c.overlap = beyondStartOffset(offset[k], c.overlap, seedingOffsets_);
     if (needsReducedMass<Slots>(*law)) c.reducedMass = 1.0 / (invMass[i] + invMass[j]);
     if (needsReducedRadius<Slots>(*law)) c.reducedRadius = radius[i] * radius[j] / sum;
     // The state is stored as seen from the smaller id; seen from the other body only the sliding spring

@@ -16,6 +16,22 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 
 }  // namespace
 
+void writeDueOutputs(RunPlan& plan) {
+  const Simulation& sim = *plan.simulation;
+  for (std::size_t k = 0; k < plan.outputs.size(); ++k)
+    if (plan.outputs[k]->due(sim) && sim.outputEnabled(k)) plan.outputs[k]->write(sim);
+}
+
+std::vector<std::filesystem::path> closeOutputs(RunPlan& plan) {
+  const Simulation& sim = *plan.simulation;
+  std::vector<std::filesystem::path> files;
+  for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
+    if (sim.outputEnabled(k)) plan.outputs[k]->write(sim);  // the final state (an output skips a step it wrote)
+    for (auto& f : plan.outputs[k]->close(sim)) files.push_back(f);
+  }
+  return files;
+}
+
 RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const RunOptions& options) {
   Simulation& sim = *plan.simulation;
   const double dt = sim.settings().timeStep;
@@ -29,12 +45,7 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
     for (auto& out : plan.outputs) needed = needed || out->needsContacts(time, steps, dt, atEnd(time));
     sim.recordContacts(needed);
   };
-  // A disabled output's schedule still moves on (due() is asked): enabled again, it writes at its next
-  // scheduled time, as if it had never stopped, and nothing in between.
-  auto writeDue = [&] {
-    for (std::size_t k = 0; k < plan.outputs.size(); ++k)
-      if (plan.outputs[k]->due(sim) && sim.outputEnabled(k)) plan.outputs[k]->write(sim);
-  };
+  auto writeDue = [&] { writeDueOutputs(plan); };
 
   RunHistory history = options.restart ? RunHistory::fromJson(options.restart->runRecord) : RunHistory{};
   if (options.restart) {
@@ -104,8 +115,7 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   if (report.stoppedAtStepLimit) checkpoint("steps", offSchedule());
   const bool complete = report.stoppedBySignal == 0 && !report.stoppedAtStepLimit;
   if (complete) {
-    for (std::size_t k = 0; k < plan.outputs.size(); ++k)
-      for (auto& f : plan.outputs[k]->close(sim, sim.outputEnabled(k))) report.files.push_back(f);
+    for (auto& f : closeOutputs(plan)) report.files.push_back(f);
     if (policy.atEnd) checkpoint("end");
   }
   report.wallSeconds = secondsSince(start);

@@ -36,6 +36,13 @@ struct RunOptions {
   double baselineMemoryBytes = 0;
 };
 
+// The outputs whose trigger falls on the present step write it. One an event disabled does not, but its
+// schedule moves on (due() is asked): enabled again, it writes at its next scheduled time, and nothing in between.
+void writeDueOutputs(RunPlan& plan);
+// After the last step: the enabled outputs write the final state (unless it was just written), every output
+// closes; returns the files a user should open.
+std::vector<std::filesystem::path> closeOutputs(RunPlan& plan);
+
 // Throws RunError when the run fails (non-finite state, I/O). `folder` is the run folder.
 RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const RunOptions& options);
 

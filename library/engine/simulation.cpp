@@ -266,47 +266,10 @@ std::size_t Simulation::outsideDomainNow() const {
 
 void Simulation::rebuildPairs(const std::vector<std::uint64_t>& idsOfTheList) {
   const auto kept = touchingPairs(idsOfTheList);
-  const auto offsets = pairOffsets(idsOfTheList);
   wrapPeriodic();
   sortByCell();
   makeGhosts();
   listPairs(kept);
-  restorePairOffsets(offsets);
-}
-
-std::unordered_map<std::uint64_t, double> Simulation::pairOffsets(const std::vector<std::uint64_t>& ids) const {
-  std::unordered_map<std::uint64_t, double> kept;
-  if (const double* offset = pairs_.offsets())
-    for (std::size_t k = 0; k < pairs_.size(); ++k)
-      if (offset[k] > 0) kept.emplace(ContactHistory::pairKey(ids[pairs_.first[k]], ids[pairs_.second[k]]), offset[k]);
-  return kept;
-}
-
-void Simulation::restorePairOffsets(const std::unordered_map<std::uint64_t, double>& offsets) {
-  double* offset = pairs_.offsets();
-  if (!offset || offsets.empty()) return;
-  const auto& id = particles_.id;
-  for (std::size_t k = 0; k < pairs_.size(); ++k)
-    if (const auto found = offsets.find(ContactHistory::pairKey(id[pairs_.first[k]], id[pairs_.second[k]]));
-        found != offsets.end())
-      offset[k] = found->second;
-}
-
-// A wall contact's offset follows its overlap down (never up) and is forgotten once it is zero.
-double Simulation::wallOffset(std::uint64_t key, double overlap) {
-  const double depth = std::max(overlap, 0.0);
-  if (seedingOffsets_) {
-    if (depth > 0) wallOffsets_[key] = depth;
-    return depth;
-  }
-  const auto found = wallOffsets_.find(key);
-  if (found == wallOffsets_.end()) return 0;
-  const double offset = std::min(found->second, depth);
-  if (offset > 0)
-    found->second = offset;
-  else
-    wallOffsets_.erase(found);
-  return offset;
 }
 
 void Simulation::listPairs(const std::unordered_map<std::uint64_t, ContactState>& kept) {
@@ -433,12 +396,10 @@ void Simulation::computeForces() {
   auto& p = particles_;
   if (!listValid_) {  // before the first step, or after the range grew
     const auto kept = touchingPairs(particles_.id);
-    const auto offsets = pairOffsets(particles_.id);
     wrapPeriodic();
     sortByCell();
     makeGhosts();
     listPairs(kept);
-    restorePairOffsets(offsets);
   }
   resetForces(p, settings_.gravity);
   for (auto& w : walls_) w->force.setZero(), w->torque.setZero();
@@ -450,9 +411,6 @@ void Simulation::computeForces() {
   if (settings_.energyAudit) ledger_.book(tally_);
   history_.dropEnded(step_);
   seedingOffsets_ = false;  // the initial overlaps are recorded (or there were none to record)
-  // A wall contact that ended without being seen open (it left the wall's reach in one step, or the wall was
-  // disabled) must not start its next contact with the old offset.
-  if (!wallOffsets_.empty()) std::erase_if(wallOffsets_, [&](const auto& kv) { return !history_.contains(kv.first); });
 }
 
 void Simulation::wallForces() {
@@ -474,15 +432,15 @@ void Simulation::wallForces() {
         c.leverI = p.radius[i] - 0.5 * std::max(c.overlap, 0.0);
         c.leverJ = 0;
         const Vec3 contactPoint = p.position[i] + c.leverI * c.normal;
-        const std::uint64_t key = ContactHistory::wallKey(p.id[i], w, contact.feature);
-        if (settings_.offsetInitialOverlaps) c.overlap -= wallOffset(key, c.overlap);  // the geometry keeps the true one
+        ContactState& state = history_.state(ContactHistory::wallKey(p.id[i], w, contact.feature), step_);
+        if (settings_.offsetInitialOverlaps)  // the lever above keeps the true overlap
+          c.overlap = beyondStartOffset(state.overlapOffset, c.overlap, seedingOffsets_);
         const Vec3 wallVelocity = wall.velocityAt(contactPoint);
         // Relative to the wall's rotation: a sphere turning with a drum does not roll on it.
         c.relativeAngularVelocity = p.angularVelocity[i] - wall.angularVelocity();
         c.relativeVelocity = p.velocity[i] - wallVelocity + c.leverI * p.angularVelocity[i].cross(c.normal);
         c.reducedMass = p.mass(i);
         c.reducedRadius = p.radius[i];
-        ContactState& state = history_.state(key, step_);
         const ContactResult r = settings_.energyAudit
                                     ? computeContact(law, c, state, settings_.timeStep, TallyContactEnergy{&tally_})
                                     : computeContact(law, c, state, settings_.timeStep);

@@ -242,11 +242,6 @@ class Simulation {
               const Vec3& force);
   [[noreturn]] void tooDeep(std::uint64_t a, const std::string& other, double overlap, double radius) const;
   void wallForces();
-  // Initial overlaps (SimulationSettings::offsetInitialOverlaps): the offsets of the touching pairs by id pair, put
-  // back into a rebuilt list; and a wall contact's offset, updated for its overlap now.
-  std::unordered_map<std::uint64_t, double> pairOffsets(const std::vector<std::uint64_t>& ids) const;
-  void restorePairOffsets(const std::unordered_map<std::uint64_t, double>& offsets);
-  double wallOffset(std::uint64_t key, double overlap);
 
   SimulationSettings settings_;
   SpeciesTable species_;
@@ -254,7 +249,6 @@ class Simulation {
   std::vector<std::unique_ptr<Wall>> walls_;
   ParticleStore particles_;
   ContactHistory history_;  // wall contacts; particle pairs keep theirs in pairs_
-  std::unordered_map<std::uint64_t, double> wallOffsets_;  // initial overlaps of wall contacts, by history key
   bool seedingOffsets_ = false;  // the first force computation records the initial overlaps as offsets
   ContactEnergyTally tally_;    // this force computation's contact energies (energy audit only)
   ContactEnergyLedger ledger_;  // their running totals

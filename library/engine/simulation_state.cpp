@@ -38,26 +38,6 @@ void restoreParts(BinaryReader& in, const char* name, std::vector<std::unique_pt
   all.expectEnd();
 }
 
-// Initial overlap offsets by contact key, in key order (equal states give equal bytes).
-void saveOffsets(BinaryWriter& out, const std::unordered_map<std::uint64_t, double>& offsets) {
-  std::vector<std::pair<std::uint64_t, double>> sorted(offsets.begin(), offsets.end());
-  std::sort(sorted.begin(), sorted.end());
-  out.put<std::uint64_t>(sorted.size());
-  for (const auto& [key, offset] : sorted) out.put(key), out.put(offset);
-}
-
-std::unordered_map<std::uint64_t, double> restoreOffsets(BinaryReader& in) {
-  const auto n = in.getCount(in.remaining() / 16, "overlap offsets for the data left");
-  std::unordered_map<std::uint64_t, double> offsets;
-  for (std::uint64_t k = 0; k < n; ++k) {
-    const auto key = in.get<std::uint64_t>();
-    const double offset = in.get<double>();
-    if (!(offset > 0) || !std::isfinite(offset)) in.fail("an overlap offset is not a positive number");
-    if (!offsets.emplace(key, offset).second) in.fail("overlap offset " + std::to_string(key) + " is listed twice");
-  }
-  return offsets;
-}
-
 // The energy audit's totals, in checkpoint order (pointers to const for a const ledger).
 template <class Ledger>
 auto auditedEnergies(Ledger& l) {
@@ -90,7 +70,7 @@ void Simulation::saveState(BinaryWriter& out) const {
   ContactHistory all = history_;
   for (const auto& [key, state] : touchingPairs(particles_.id)) all.state(key, step_) = state;
   BinaryWriter history;
-  all.saveState(history);
+  all.saveState(history, settings_.offsetInitialOverlaps);
   out.putSection("contact_history", history);
   // The list itself is rebuilt on restart from the positions it was built from, so that it is the same
   // list (same pairs, same order, same ghosts) as the run that was saved, and the run goes on bit for bit.
@@ -130,12 +110,6 @@ void Simulation::saveState(BinaryWriter& out) const {
     for (const double* e : auditedEnergies(ledger_)) audit.put(*e);
     audit.put<std::uint8_t>(ledger_.started);
     out.putSection("energy_audit", audit);
-  }
-  if (settings_.offsetInitialOverlaps) {  // the same case writes and reads it
-    BinaryWriter overlaps;
-    saveOffsets(overlaps, pairOffsets(particles_.id));
-    saveOffsets(overlaps, wallOffsets_);
-    out.putSection("initial_overlaps", overlaps);
   }
   if (leftDomain_ > 0) {  // optional, last: checkpoints of runs where none left (and older ones) lack it
     BinaryWriter exits;
@@ -180,7 +154,7 @@ void Simulation::restoreState(BinaryReader& in) {
       particleData.fail("particle " + std::to_string(particles.id[i]) + " is larger than any the case can create");
   ContactHistory history;
   BinaryReader historyData = in.section("contact_history");
-  history.restoreState(historyData);
+  history.restoreState(historyData, settings_.offsetInitialOverlaps);
   historyData.expectEnd();
   BinaryReader listData = in.section("neighbour_list");
   std::vector<Vec3> reference = listData.getArray<Vec3>();
@@ -253,13 +227,6 @@ void Simulation::restoreState(BinaryReader& in) {
     ledger.started = audit.get<std::uint8_t>() != 0;
     audit.expectEnd();
   }
-  std::unordered_map<std::uint64_t, double> pairOffsetsRead, wallOffsetsRead;
-  if (settings_.offsetInitialOverlaps) {
-    BinaryReader overlaps = in.section("initial_overlaps");
-    pairOffsetsRead = restoreOffsets(overlaps);
-    wallOffsetsRead = restoreOffsets(overlaps);
-    overlaps.expectEnd();
-  }
   std::uint64_t leftDomain = 0;
   if (in.remaining() > 0) {
     BinaryReader exits = in.section("domain_exits");
@@ -304,8 +271,6 @@ void Simulation::restoreState(BinaryReader& in) {
   std::copy(reference.begin(), reference.end(), particles_.position.begin());
   makeGhosts();
   listPairs(pairStates);
-  restorePairOffsets(pairOffsetsRead);
-  wallOffsets_ = std::move(wallOffsetsRead);
   seedingOffsets_ = false;  // recorded at the start of the run that was saved
   std::copy(now.begin(), now.end(), particles_.position.begin());
   updateGhosts();

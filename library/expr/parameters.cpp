@@ -22,24 +22,23 @@ std::optional<std::size_t> Parameters::index(const std::string& name) const {
   return static_cast<std::size_t>(found - names_.begin());
 }
 
-std::string parameterNameProblem(const std::string& name) {
-  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0])))
-    return "a parameter's name is letters, digits and '_', starting with a letter, got '" + name + "'";
-  for (char c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
-      return "a parameter's name is letters, digits and '_', starting with a letter, got '" + name + "'";
-  // The variables and constants of time functions and conditions, and muParser's built-in functions.
-  static const std::array<const char*, 30> kTaken = {
-      "t",    "step", "particles", "pi",   "e",    "sin",  "cos",   "tan",   "asin", "acos",
-      "atan", "sinh", "cosh",      "tanh", "asinh", "acosh", "atanh", "log2", "log10", "log",
-      "ln",   "exp",  "sqrt",      "sign", "rint", "abs",  "min",   "max",   "sum",  "avg"};
-  // muParser's own list too, so that a function of another muParser version (atan2 in 2.3.3) is not missed.
+void Parameters::defineIn(mu::Parser& parser) {
+  for (std::size_t k = 0; k < size(); ++k) parser.DefineVar(names_[k], address(k));
+}
+
+std::string expressionNameProblem(const std::string& name, const std::string& what) {
+  auto letterDigitOrUnderscore = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0])) ||
+      !std::all_of(name.begin(), name.end(), letterDigitOrUnderscore))
+    return what + std::string("'s name is letters, digits and '_', starting with a letter (expressions use it as ") +
+           "a variable), got '" + name + "'";
+  // The variables and constants of time functions and conditions, and muParser's own functions (asked of
+  // muParser, so that those of the installed version, atan2 in 2.3.3, are all there).
+  static const std::array<const char*, 5> kVariables = {"t", "step", "particles", "pi", "e"};
   static const mu::Parser probe;
-  const bool isFunction = probe.GetFunDef().count(name) > 0;
-  const bool isVariable = std::find(kTaken.begin(), kTaken.end(), name) != kTaken.end();
-  if (isFunction || isVariable)
+  if (probe.GetFunDef().count(name) > 0 || std::find(kVariables.begin(), kVariables.end(), name) != kVariables.end())
     return "the name '" + name + "' is taken by expressions (t, step, particles, the constants pi and e, and "
-             "muParser's functions)";
+           "muParser's functions)";
   return "";
 }
 
@@ -56,7 +55,7 @@ std::shared_ptr<Parameters> readParameters(const Node& root) {
       if (entry.key == "name" && entry.value.isScalar()) name = &entry.value;
       if (entry.key == "value" && entry.value.isScalar()) value = &entry.value;
     }
-    if (!name || !value || !parameterNameProblem(name->scalar).empty() || parameters->index(name->scalar)) continue;
+    if (!name || !value || !expressionNameProblem(name->scalar, "a parameter").empty() || parameters->index(name->scalar)) continue;
     const auto number = parseNumberWithUnit(value->scalar);
     if (!number || number->dimension) continue;  // parameters carry no unit: the expressions using them are in SI
     parameters->add(name->scalar, number->value);

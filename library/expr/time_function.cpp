@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/text.hpp"
 #include "expr/parameters.hpp"
 
 namespace dpm {
@@ -21,9 +22,7 @@ std::optional<TimeFunction> TimeFunction::parse(const std::string& expression, s
   compiled->parameters = parameters;
   try {
     compiled->parser.DefineVar("t", &compiled->t);
-    if (parameters)
-      for (std::size_t k = 0; k < parameters->size(); ++k)
-        compiled->parser.DefineVar(parameters->names()[k], parameters->address(k));
+    if (parameters) parameters->defineIn(compiled->parser);
     compiled->parser.DefineConst("pi", std::numbers::pi);
     compiled->parser.DefineConst("e", std::numbers::e);
     compiled->parser.SetExpr(expression);
@@ -37,11 +36,10 @@ std::optional<TimeFunction> TimeFunction::parse(const std::string& expression, s
     if (error) {
       *error = "malformed expression '" + expression + "': " + e.GetMsg();
       if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN) {
-        std::string names;
-        if (parameters)
-          for (const auto& n : parameters->names()) names += n + ", ";
+        const bool any = parameters && parameters->size() > 0;
         *error += " (expressions may use the time 't', the constants 'pi' and 'e', " +
-                  (names.empty() ? "" : "the case's parameters " + names) + "and muParser functions)";
+                  (any ? "the case's parameters " + quotedList(parameters->names()) + ", " : std::string()) +
+                  "and muParser functions)";
       }
     }
     return std::nullopt;

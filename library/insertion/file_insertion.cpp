@@ -65,8 +65,7 @@ class FileInsertion final : public Inserter {
  public:
   FileInsertion(const Params& p, BuildContext& context) : where_(p.whereOf("file")) {
     const std::string name = p.string("file");
-    const std::filesystem::path path =
-        std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : context.caseFolder / name;
+    const std::filesystem::path path = context.caseFolder / name;  // an absolute name stays itself
     if (!std::filesystem::exists(path))
       throw CaseError(where_, "the file '" + path.string() + "' does not exist" +
                                   (name.ends_with(".h5") || name.ends_with(".hdf5") ? ": has the run that writes it (its 'hdf5' output) been made?" : ""));

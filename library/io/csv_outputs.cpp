@@ -55,8 +55,7 @@ class CsvOutput : public Output {
     rows(s, out_);
     flush();
   }
-  std::vector<std::filesystem::path> close(const Simulation& s, bool writeFinal) override {
-    if (writeFinal) write(s);
+  std::vector<std::filesystem::path> close(const Simulation&) override {
     out_.close();
     return {path_};
   }

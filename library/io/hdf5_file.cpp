@@ -87,25 +87,19 @@ Hdf5File Hdf5File::create(const std::filesystem::path& path) {
   return f;
 }
 
-Hdf5File Hdf5File::openForAppend(const std::filesystem::path& path) {
+Hdf5File Hdf5File::open(const std::filesystem::path& path, unsigned flags) {
   silenceHdf5();
   const H5Handle access = unlockedAccess();
-  H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, access.get()), H5Fclose);
+  H5Handle file(H5Fopen(path.c_str(), flags, access.get()), H5Fclose);
   Hdf5File f(path, H5Handle());
   if (!file.valid()) f.fail("cannot open");
   f.file_ = std::move(file);
   return f;
 }
 
-Hdf5File Hdf5File::openForReading(const std::filesystem::path& path) {
-  silenceHdf5();
-  const H5Handle access = unlockedAccess();
-  H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.get()), H5Fclose);
-  Hdf5File f(path, H5Handle());
-  if (!file.valid()) f.fail("cannot open");
-  f.file_ = std::move(file);
-  return f;
-}
+Hdf5File Hdf5File::openForAppend(const std::filesystem::path& path) { return open(path, H5F_ACC_RDWR); }
+
+Hdf5File Hdf5File::openForReading(const std::filesystem::path& path) { return open(path, H5F_ACC_RDONLY); }
 
 void Hdf5File::flushAndClose() {
   if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
@@ -308,14 +302,6 @@ std::vector<Vec3> Hdf5File::readVectors(hid_t group, const std::string& name) co
   std::vector<Vec3> values(flat.size() / 3);
   for (std::size_t k = 0; k < values.size(); ++k) values[k] = Vec3(flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]);
   return values;
-}
-
-double Hdf5File::realAttribute(hid_t object, const std::string& name) const {
-  const H5Handle a(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
-  if (!a.valid()) fail("cannot find attribute '" + name + "' in");
-  double value = 0;
-  if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &value) < 0) fail("cannot read attribute '" + name + "' in");
-  return value;
 }
 
 void Hdf5File::appendValue(hid_t parent, const std::string& name, hid_t memoryType, const void* value) const {

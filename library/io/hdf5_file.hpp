@@ -78,7 +78,6 @@ class Hdf5File {
   std::vector<double> readReals(hid_t group, const std::string& name, std::uint64_t columns = 1) const;
   std::vector<std::int32_t> readInt32s(hid_t group, const std::string& name) const;
   std::vector<Vec3> readVectors(hid_t group, const std::string& name) const;
-  double realAttribute(hid_t object, const std::string& name) const;
 
   // 1-D datasets that grow by one value per snapshot (/time, /step).
   void createSeries(hid_t parent, const std::string& name, hid_t fileType, const std::string& unit,
@@ -98,6 +97,7 @@ class Hdf5File {
                   std::uint64_t rows, std::uint64_t columns, const std::string& unit, const std::string& description) const;
   void readArray(hid_t group, const std::string& name, hid_t memoryType, void* data, std::uint64_t rows) const;
   std::uint64_t rowsOf(hid_t group, const std::string& name, std::uint64_t columns) const;
+  static Hdf5File open(const std::filesystem::path& path, unsigned flags);  // H5F_ACC_RDWR or H5F_ACC_RDONLY
   void appendValue(hid_t parent, const std::string& name, hid_t memoryType, const void* value) const;
   void setScalarAttribute(hid_t object, const std::string& name, hid_t fileType, hid_t memoryType,
                           const void* value) const;

@@ -4,7 +4,6 @@
 // that is killed between snapshots leaves a readable file with every finished snapshot; /time and /step
 // are extended last, so their length is the number of complete snapshots.
 #include <numbers>
-#include <cstdio>
 
 #include "core/diagnostics.hpp"
 #include "engine/build_context.hpp"
@@ -12,6 +11,7 @@
 #include "io/binary_stream.hpp"
 #include "io/case_record.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/hdf5_layout.hpp"
 #include "io/output.hpp"
 #include "io/snapshot_schedule.hpp"
 #include "params/common_specs.hpp"
@@ -20,15 +20,8 @@
 namespace dpm {
 namespace {
 
-constexpr const char* kFormatName = "dpmapp-snapshots";
 constexpr std::int32_t kLayoutVersion = 1;
 constexpr std::uint32_t kStateVersion = 1;
-
-std::string groupName(std::uint64_t snapshot) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%06llu", static_cast<unsigned long long>(snapshot));
-  return name;
-}
 
 // The number a snapshot group's name stands for, or -1 for any other name.
 long long snapshotNumber(const std::string& name) {
@@ -96,7 +89,7 @@ void writeSpecies(const Hdf5File& f, const SpeciesTable& species) {
   const H5Handle group = f.createGroup(f.root(), "species");
   for (int k = 0; k < species.size(); ++k) {
     const Species& s = species[k];
-    const H5Handle one = f.createGroup(group.get(), groupName(static_cast<std::uint64_t>(k)));
+    const H5Handle one = f.createGroup(group.get(), snapshotGroupName(static_cast<std::uint64_t>(k)));
     f.setAttribute(one.get(), "name", s.name);
     f.setAttribute(one.get(), "density", s.density);
     f.setAttribute(one.get(), "youngs_modulus", s.youngsModulus);
@@ -153,7 +146,7 @@ class Hdf5Output final : public Output {
   void open(const std::filesystem::path& folder) override {
     path_ = folder / file_;
     Hdf5File f = Hdf5File::create(path_);
-    f.setAttribute(f.root(), "format", std::string(kFormatName));
+    f.setAttribute(f.root(), "format", std::string(kSnapshotFormatName));
     f.setAttribute(f.root(), "layout_version", kLayoutVersion);
     f.setAttribute(f.root(), "dpmapp_version", std::string(DPM_VERSION));  // both set by library/CMakeLists.txt
     f.setAttribute(f.root(), "dpmapp_git_revision", std::string(DPM_GIT_REVISION));
@@ -173,7 +166,7 @@ class Hdf5Output final : public Output {
     if (count_ == 0) writeSpecies(f, s.species());  // the first snapshot; a resumed run has it already
     {
       const H5Handle snapshots = f.openGroup(f.root(), "snapshots");
-      const H5Handle group = f.createGroup(snapshots.get(), groupName(count_));
+      const H5Handle group = f.createGroup(snapshots.get(), snapshotGroupName(count_));
       f.setAttribute(group.get(), "time", s.time());
       f.setAttribute(group.get(), "step", std::int64_t{s.steps()});
       writeParticles(f, group.get(), s.particles(), s.species());
@@ -186,10 +179,7 @@ class Hdf5Output final : public Output {
     f.flushAndClose();
     ++count_;
   }
-  std::vector<std::filesystem::path> close(const Simulation& s, bool writeFinal) override {
-    if (writeFinal) write(s);  // the final state, unless it was just written
-    return {path_};
-  }
+  std::vector<std::filesystem::path> close(const Simulation&) override { return {path_}; }
 
   void saveState(BinaryWriter& out) const override {
     BinaryWriter state;
@@ -210,7 +200,7 @@ class Hdf5Output final : public Output {
     if (!std::filesystem::exists(path_))
       throw RunError("cannot continue the hdf5 output: '" + path_.string() + "' is missing");
     Hdf5File f = Hdf5File::openForAppend(path_);
-    if (!f.hasAttribute(f.root(), "format") || f.stringAttribute(f.root(), "format") != kFormatName)
+    if (!f.hasAttribute(f.root(), "format") || f.stringAttribute(f.root(), "format") != kSnapshotFormatName)
       throw RunError("cannot continue '" + path_.string() + "': it is not a dpmapp snapshot file");
     const auto listed = f.seriesLength(f.root(), "time");
     if (listed < count)

@@ -23,12 +23,12 @@ class Output {
   virtual void write(const Simulation& simulation) = 0;
   // The files it writes in the run folder ('*' for a snapshot number), so that two outputs never share one.
   virtual std::vector<std::string> fileNames() const = 0;
-  // Called once after the last step; writes the final state unless `writeFinal` is false (an output an event
-  // disabled, protocol/actions.cpp) and returns the files a user should open, for the summary.
-  virtual std::vector<std::filesystem::path> close(const Simulation& simulation, bool writeFinal = true) = 0;
+  // Called once after the last step, after write() was offered the final state (engine/run_loop.cpp
+  // closeOutputs: unless an event disabled the output); returns the files a user should open, for the summary.
+  virtual std::vector<std::filesystem::path> close(const Simulation& simulation) = 0;
 
   // Whether the forces of the step that ends at (time, step) must be recorded as contacts for this
-  // output (contact network, coordination). `last` is true for the run's last step, which close() writes.
+  // output (contact network, coordination). `last` is true for the run's last step, whose state is written after it (closeOutputs).
   virtual bool needsContacts(double /*time*/, long /*step*/, double /*dt*/, bool /*last*/) const { return false; }
 
   // Checkpoint and restart: saveState() is called right after the outputs of a step were written;

@@ -32,8 +32,8 @@ class SnapshotSchedule {
   bool due(const Simulation& s);
   // The same question without moving on, for preparing the step (contact recording).
   bool wouldBeDue(double time, long step, double dt) const { return trigger_.wouldBeDue(time, step, dt); }
-  // True the first time a step is offered, and remembers it: close() writes the final state unless the
-  // last scheduled snapshot already was that state.
+  // True the first time a step is offered, and remembers it: the final write after the last step
+  // (closeOutputs) skips the state when the last scheduled snapshot already was it.
   bool claim(long step);
   long lastStep() const { return lastStep_; }
 

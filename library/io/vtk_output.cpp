@@ -84,8 +84,7 @@ class VtkOutput final : public Output {
       });
     ++count_;
   }
-  std::vector<std::filesystem::path> close(const Simulation& s, bool writeFinal) override {
-    if (writeFinal) write(s);  // the final state, unless it was just written
+  std::vector<std::filesystem::path> close(const Simulation&) override {
     std::vector<std::filesystem::path> files;
     for (Series* series : all())
       if (series->pvd && series->pvd->size()) files.push_back(series->pvd->file());

@@ -46,11 +46,13 @@ class PairList {
     ContactState s;
     s.sliding = sliding_[k];
     if (spin_) s.rolling = rolling_[k], s.twist = twist_[k];
+    if (offsets_) s.overlapOffset = offset_[k];
     return s;
   }
   void setState(std::size_t k, const ContactState& s) {
     sliding_[k] = s.sliding;
     if (spin_) rolling_[k] = s.rolling, twist_[k] = s.twist;
+    if (offsets_) offset_[k] = s.overlapOffset;
   }
 
  // The history arrays, for the force loop (rolling and twist are empty without spin history).

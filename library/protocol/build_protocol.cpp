@@ -15,13 +15,6 @@ namespace {
 // The variables every condition has, before the measurements.
 const std::vector<std::string> kBuiltinVariables = {"t", "step", "particles"};
 
-bool isIdentifier(const std::string& name) {
-  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) return false;
-  for (char c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  return true;
-}
-
 }  // namespace
 
 Spec eventSpec() {
@@ -82,7 +75,7 @@ void checkParameters(const Params& root, Diagnostics& errors) {
   std::set<std::string> seen;
   for (const auto& item : root.list("parameters")) {
     const std::string name = item.string("name");
-    if (const std::string problem = parameterNameProblem(name); !problem.empty())
+    if (const std::string problem = expressionNameProblem(name, "a parameter"); !problem.empty())
       errors.error(item.whereOf("name"), problem);
     else if (!seen.insert(name).second)
       errors.error(item.whereOf("name"), "the parameter '" + name + "' is given twice");
@@ -98,12 +91,10 @@ std::unique_ptr<Protocol> buildProtocol(const Params& root, BuildContext& contex
   std::vector<std::unique_ptr<Measurement>> measurements;
   for (const auto& item : measurementItems) {
     const std::string name = item.string("name");
-    if (!isIdentifier(name))
-      errors.error(item.whereOf("name"), "a measurement's name is letters, digits and '_', starting with a letter "
-                                         "(conditions use it as a variable), got '" + name + "'");
+    if (const std::string problem = expressionNameProblem(name, "a measurement"); !problem.empty())
+      errors.error(item.whereOf("name"), problem);
     else if (std::find(names.begin(), names.end(), name) != names.end())
-      errors.error(item.whereOf("name"), "the name '" + name + "' is taken (by another measurement, or by t, step, "
-                                         "particles)");
+      errors.error(item.whereOf("name"), "the name '" + name + "' is taken by another measurement");
     else if (context.parameters->index(name))
       errors.error(item.whereOf("name"), "the name '" + name + "' is taken by a parameter (in 'parameters')");
     names.push_back(name);

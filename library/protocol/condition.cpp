@@ -27,11 +27,10 @@ std::shared_ptr<Condition> Condition::compile(const std::string& text, const std
   std::vector<std::string> known = names;
   try {
     for (std::size_t k = 0; k < names.size(); ++k) p.parser.DefineVar(names[k], &p.variables[k]);
-    if (parameters)
-      for (std::size_t k = 0; k < parameters->size(); ++k) {
-        p.parser.DefineVar(parameters->names()[k], parameters->address(k));
-        known.push_back(parameters->names()[k]);
-      }
+    if (parameters) {
+      parameters->defineIn(p.parser);
+      known.insert(known.end(), parameters->names().begin(), parameters->names().end());
+    }
     p.parser.DefineConst("pi", std::numbers::pi);
     p.parser.SetExpr(text);
     p.parser.Eval();  // parses now: errors are found when the case is checked, not when the run gets there

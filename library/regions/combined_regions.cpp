@@ -15,9 +15,6 @@ namespace {
 using Parts = std::vector<std::unique_ptr<Region>>;
 
 bool isEmpty(const Box& b) { return (b.max.array() < b.min.array()).any(); }
-bool within(const Box& inner, const Box& outer) {
-  return (inner.min.array() >= outer.min.array()).all() && (inner.max.array() <= outer.max.array()).all();
-}
 bool overlap(const Box& a, const Box& b) {
   return (a.min.array() < b.max.array()).all() && (b.min.array() < a.max.array()).all();
 }
@@ -104,7 +101,7 @@ class ComplementRegion final : public Region {
  protected:
   // The domain less the region, when the region lies within the domain; otherwise Monte Carlo in the domain.
   std::optional<RegionVolume> analyticVolume() const override {
-    if (!within(inner_->bounds(), domain_)) return std::nullopt;
+    if (!domain_.contains(inner_->bounds())) return std::nullopt;
     RegionVolume v = inner_->volume();
     v.value = domain_.size().prod() - v.value;
     return v;
@@ -176,7 +173,7 @@ void registerCombinedRegions(Catalog& catalog) {
     regionKey(s, "region", "the region left out");
     Factory<Region>::add(catalog, "region", std::move(s), [](const Params& p, BuildContext& c) -> std::unique_ptr<Region> {
       auto inner = makeRegion(p.section("region"), c);
-      if (const auto box = inner->asBox(); box && within(c.domain, *box))
+      if (const auto box = inner->asBox(); box && box->contains(c.domain))
         throw CaseError(p.whereOf("region"), "the complement is empty: the region " + describe(*box) +
                                                  " covers the whole domain");
       return std::make_unique<ComplementRegion>(std::move(inner), c.domain, p.where);

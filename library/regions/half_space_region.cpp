@@ -43,7 +43,7 @@ class HalfSpaceRegion final : public Region {
   bool contains(const Vec3& x) const override { return (x - point_).dot(normal_) <= 0; }
   double signedDistance(const Vec3& x) const override { return (x - point_).dot(normal_); }
   Box bounds() const override { return bounds_; }
-  bool meetsDomain() const { return (bounds_.max.array() > bounds_.min.array()).all(); }
+  bool meetsDomain() const { return bounds_.hasVolume(); }
 
  protected:
   // A plane normal to a coordinate axis cuts the domain into a box; an oblique one is left to Monte Carlo.

@@ -18,14 +18,11 @@ class InsideWallRegion final : public Region {
   InsideWallRegion(WallSolid solid, const Box& domain, SourceLocation where)
       : Region(std::move(where)), solid_(std::move(solid)), domain_(domain) {
     bounds_ = {solid_.bounds.min.cwiseMax(domain.min), solid_.bounds.max.cwiseMin(domain.max)};
-    // A finite solid wholly in the domain keeps its own box.
-    if ((solid_.bounds.min.array() >= domain.min.array()).all() && (solid_.bounds.max.array() <= domain.max.array()).all())
-      bounds_ = solid_.bounds;
   }
   bool contains(const Vec3& x) const override { return solid_.signedDistance(x) <= 0; }
   double signedDistance(const Vec3& x) const override { return solid_.signedDistance(x); }
   Box bounds() const override { return bounds_; }
-  bool meetsDomain() const { return (bounds_.max.array() > bounds_.min.array()).all(); }
+  bool meetsDomain() const { return bounds_.hasVolume(); }
 
  protected:
   // Exact where the wall's kind knows its volume within the domain; else Monte Carlo in the bounds.

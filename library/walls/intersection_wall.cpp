@@ -81,12 +81,11 @@ class IntersectionWall final : public Wall {
       for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
         area += (mesh.points[static_cast<std::size_t>(polygon[k])] - first)
                     .cross(mesh.points[static_cast<std::size_t>(polygon[k + 1])] - first);
-      if (area.norm() == 0) continue;
-      volume += area.norm() / 2 * std::abs(area.normalized().dot(first - centre)) / 3;
+      volume += std::abs(area.dot(first - centre)) / 6;  // the pyramid on the face with its apex at the centre
     }
     s.bounds = box;
     s.volumeWithin = [box, volume](const Box& within) -> std::optional<double> {
-      if ((box.min.array() < within.min.array()).any() || (box.max.array() > within.max.array()).any()) return std::nullopt;
+      if (!within.contains(box)) return std::nullopt;
       return volume;
     };
     return s;

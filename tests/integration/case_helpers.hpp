@@ -22,11 +22,26 @@ inline RunPlan planFromYaml(const std::string& name, const std::string& yaml, co
   return buildRun(loadCase(file.string()), limits);
 }
 
+// What building the case reports: the errors' text, or "accepted" when it builds.
+inline std::string buildProblem(const std::string& name, const std::string& yaml) {
+  try {
+    planFromYaml(name, yaml);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+// Runs the simulation on to step `steps` (from wherever it is).
+inline void stepTo(Simulation& sim, long steps) {
+  sim.ensureForces();
+  while (sim.steps() < steps) sim.step();
+}
+
 // The simulation's checkpoint state once it has run to `steps` (from wherever it is): restart tests compare
 // these bytes between a straight run and one restored from an earlier state.
 inline std::string stateAfter(Simulation& sim, long steps) {
-  sim.ensureForces();
-  while (sim.steps() < steps) sim.step();
+  stepTo(sim, steps);
   BinaryWriter out;
   sim.saveState(out);
   return out.bytes();

@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "engine/build_run.hpp"
+#include "engine/run_loop.hpp"
 #include "io/binary_stream.hpp"
 
 namespace dpm::test {
 
 class OutputDriver {
  public:
-  // `lastStep`: the step at which the run would end (close() writes it; outputs prepare contacts for it).
+  // `lastStep`: the step at which the run would end (finish() writes it; outputs prepare contacts for it).
   OutputDriver(RunPlan& plan, long lastStep) : plan_(plan), sim_(*plan.simulation), lastStep_(lastStep) {}
 
   // A fresh run: open every output and write the initial state where due.
@@ -47,12 +48,7 @@ class OutputDriver {
     }
     return states;
   }
-  std::vector<std::filesystem::path> finish() {
-    std::vector<std::filesystem::path> files;
-    for (std::size_t k = 0; k < plan_.outputs.size(); ++k)
-      for (auto& f : plan_.outputs[k]->close(sim_, sim_.outputEnabled(k))) files.push_back(f);
-    return files;
-  }
+  std::vector<std::filesystem::path> finish() { return closeOutputs(plan_); }
 
  private:
   void prepare(double time, long step) {
@@ -61,10 +57,7 @@ class OutputDriver {
       needed = needed || out->needsContacts(time, step, sim_.settings().timeStep, step >= lastStep_);
     sim_.recordContacts(needed);
   }
-  void writeDue() {
-    for (std::size_t k = 0; k < plan_.outputs.size(); ++k)
-      if (plan_.outputs[k]->due(sim_) && sim_.outputEnabled(k)) plan_.outputs[k]->write(sim_);
-  }
+  void writeDue() { writeDueOutputs(plan_); }
 
   RunPlan& plan_;
   Simulation& sim_;

@@ -59,12 +59,7 @@ TEST(Controller, BadControllersAreNamed) {
   const auto message = [](const std::string& from, const std::string& to) {
     std::string yaml = servoCase();
     yaml.replace(yaml.find(from), from.size(), to);
-    try {
-      test::planFromYaml("servo_bad", yaml);
-    } catch (const CaseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::buildProblem("servo_bad", yaml);
   };
   EXPECT_NE(message("measurement: lid", "measurement: lidd").find("no measurement is named 'lidd' (declared: lid, floor)"),
             std::string::npos);
@@ -111,7 +106,9 @@ TEST(Controller, DimensionlessGainsDriveTheSameTrajectoryAsTheirPhysicalProducts
   const std::string first = test::stateAfter(*a.simulation, 2000), second = test::stateAfter(*b.simulation, 2000);
   EXPECT_TRUE(first == second);
   EXPECT_NE(a.simulation->protocol()->controllers()[0].output, 0.0);
-  EXPECT_EQ(a.simulation->protocol()->controllers()[0].integral, -0.5);
+  // The scaled form's gains are the physical products (converted once at build).
+  EXPECT_EQ(b.simulation->protocol()->controllers()[0].proportional, -0.015625);
+  EXPECT_EQ(b.simulation->protocol()->controllers()[0].integral, -0.5);
 }
 
 // A free bead (r = 1 mm) in a pocket of a belt of held beads (r = 0.499 mm, 1 mm apart) that a PI controller
@@ -187,12 +184,7 @@ TEST(Controller, ABadConveyorActuatorIsNamed) {
   const auto message = [](const std::string& from, const std::string& to) {
     std::string yaml = conveyorCase();
     yaml.replace(yaml.find(from), from.size(), to);
-    try {
-      test::planFromYaml("conveyor_bad", yaml);
-    } catch (const CaseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::buildProblem("conveyor_bad", yaml);
   };
   EXPECT_NE(message("motion: 0}", "motion: 1}").find("there is no motion 1: the case has 1 motions"), std::string::npos);
   EXPECT_NE(message("{type: conveyor, species: belt, direction: [1, 0, 0], speed: 0}", "{type: fixed, species: belt}")

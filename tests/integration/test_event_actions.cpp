@@ -25,19 +25,9 @@ std::string caseWith(const std::string& particles, const std::string& rest, cons
 
 const std::string kOneParticle = "  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}\n";
 
-void stepTo(Simulation& s, long steps) {
-  s.ensureForces();
-  while (s.steps() < steps) s.step();
-}
+using test::stepTo;
 
-std::string problemOf(const std::string& yaml) {
-  try {
-    test::planFromYaml("event_action_bad", yaml);
-  } catch (const CaseError& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+std::string problemOf(const std::string& yaml) { return test::buildProblem("event_action_bad", yaml); }
 
 TEST(EventActions, ADisabledOutflowLetsAParticleThroughUntilItIsEnabledAgain) {
   // Falling at 10 m/s from z = 0.5 m, the particle is in the outflow z < 0.3 m from t = 0.02 s on; the outflow is
@@ -167,6 +157,8 @@ TEST(EventActions, SwitchesParametersAndWallStartsSurviveACheckpointBitForBit) {
   ASSERT_FALSE(first.simulation->boundaryEnabled(0));
   ASSERT_FALSE(first.simulation->inserterEnabled(0));
   ASSERT_FALSE(first.simulation->outputEnabled(0));
+  // Event a fires at the end of step 50; its actions apply in step 51, which starts the drum.
+  ASSERT_NEAR(first.simulation->walls()[0]->motionStart(), 51 * kDt, 1e-15);
   RunPlan second = test::planFromYaml("event_actions_restart", yaml);
   BinaryReader in(at200, "state");
   second.simulation->restoreState(in);
@@ -224,6 +216,6 @@ TEST(EventActions, BadActionsAreNamed) {
 // A parameter may not take a name expressions already use: muParser's own function list is asked, so that the
 // functions of the installed version (atan2 in muParser 2.3.3, not in the hand-written list) are refused too.
 TEST(Parameters, NamesOfMuParserFunctionsAreTaken) {
-  for (const char* name : {"atan2", "sin", "t", "pi"}) EXPECT_NE(dpm::parameterNameProblem(name), "") << name;
-  for (const char* name : {"v0", "lid_speed", "T2"}) EXPECT_EQ(dpm::parameterNameProblem(name), "") << name;
+  for (const char* name : {"atan2", "sin", "t", "pi"}) EXPECT_NE(dpm::expressionNameProblem(name, "a parameter"), "") << name;
+  for (const char* name : {"v0", "lid_speed", "T2"}) EXPECT_EQ(dpm::expressionNameProblem(name, "a parameter"), "") << name;
 }

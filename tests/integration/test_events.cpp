@@ -19,10 +19,7 @@ std::string fallCase(const std::string& protocol, const std::string& walls = "")
 )" + walls + protocol;
 }
 
-void stepTo(Simulation& s, long steps) {
-  s.ensureForces();
-  while (s.steps() < steps) s.step();
-}
+using test::stepTo;
 
 TEST(Events, AnEventAtATimeFiresOnceAtItsStep) {
   RunPlan plan = test::planFromYaml(
@@ -113,12 +110,7 @@ TEST(Events, APendingEventSurvivesACheckpointBitForBit) {
 
 TEST(Events, BadEventsAreNamed) {
   const auto message = [](const std::string& protocol, const std::string& walls = "") {
-    try {
-      test::planFromYaml("event_bad", fallCase(protocol, walls));
-    } catch (const CaseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::buildProblem("event_bad", fallCase(protocol, walls));
   };
   EXPECT_NE(message("events:\n  - {name: x, when: \"fill < 3\", actions: [{type: set_gravity, gravity: [0, 0, 0]}]}\n")
                 .find("does not parse: Unexpected token \"fill\" found at position 0. (it may use t, step, particles)"),

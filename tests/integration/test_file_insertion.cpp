@@ -57,12 +57,7 @@ TEST(FileInsertion, ReadsEveryColumnAsWritten) {
 TEST(FileInsertion, ProblemsNameTheFileAndLine) {
   const auto message = [](const std::string& text, const std::string& keys = "") {
     const Table table(text);
-    try {
-      test::planFromYaml("from_file_bad", caseFor("{type: from_file, file: " + table.path.string() + keys + "}"));
-    } catch (const CaseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::buildProblem("from_file_bad", caseFor("{type: from_file, file: " + table.path.string() + keys + "}"));
   };
   EXPECT_NE(message("x,y,z,species\n0.05,0.05,0.05,glass\n").find("table.csv' line 1: the header has no column 'radius'"),
             std::string::npos);

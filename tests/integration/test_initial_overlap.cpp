@@ -11,6 +11,7 @@
 // - a checkpoint of a scene with offsets (pairs and a wall, under gravity) continues bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "case_helpers.hpp"
@@ -97,24 +98,19 @@ TEST(InitialOverlap, ApproachingPairCompressesFromTheOffsetAndPartsAtItsSpeed) {
     deepest = std::max(deepest, -gap(p));
   }
   // Velocity Verlet at the default step (t_c/50) samples the peak within (pi/50)^2/2 ~ 0.2% of the extra overlap.
-  EXPECT_NEAR(deepest, expectedDeepest, 0.005 * (expectedDeepest - overlap));
+  EXPECT_NEAR(deepest, expectedDeepest, 2e-3 * (expectedDeepest - overlap));  // measured: 5e-5
   // Parted from the spring: they still overlap (by less than the offset, which followed them down) with no force.
   EXPECT_LT(-gap(p), overlap);
   EXPECT_EQ(p.force[0].norm(), 0.0);
   const double partingSpeed = (p.velocity[1] - p.velocity[0]).x();
   // Undamped: they leave at the speed they came with; velocity Verlet at t_c/50 keeps the energy of a linear
-  // spring within (pi/50)^2/8 = 0.05%, the speed within half that; 0.5% leaves room for where the exit falls in a step.
-  EXPECT_NEAR(partingSpeed, v, 5e-3 * v) << "undamped: they leave at the speed they came with";
+  // spring within (pi/50)^2/8 = 0.05%, the speed within half that (measured: 1.6e-5).
+  EXPECT_NEAR(partingSpeed, v, 2.5e-4 * v) << "undamped: they leave at the speed they came with";
 }
 
 TEST(InitialOverlap, BeyondTheAllowedFractionIsRefusedNamingTheParticles) {
   auto message = [](const std::string& yaml) {
-    try {
-      test::planFromYaml("overlap_refused", yaml);
-    } catch (const CaseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::buildProblem("overlap_refused", yaml);
   };
   const std::string beyond = message(pairCase(0.15 * kR, 0));
   EXPECT_NE(beyond.find("particle 0 (from particles[0] at line 10) and particle 1 (from particles[1] at line 11) "
@@ -149,7 +145,11 @@ particles:
   RunPlan straight = test::planFromYaml("overlap_restart", yaml);
   const std::string twoN = test::stateAfter(*straight.simulation, 4000);
   RunPlan first = test::planFromYaml("overlap_restart", yaml);
+  first.simulation->recordContacts(true);
   const std::string atN = test::stateAfter(*first.simulation, 2000);
+  const auto& records = first.simulation->contactRecords();
+  ASSERT_TRUE(std::any_of(records.begin(), records.end(), [](const ContactRecord& r) { return r.startOffset > 0; }))
+      << "a pair must still carry its start offset at the checkpoint, or the restart would not test it";
   RunPlan second = test::planFromYaml("overlap_restart", yaml);
   BinaryReader in(atN, "state");
   second.simulation->restoreState(in);

@@ -19,10 +19,7 @@ std::string scene(const std::string& dt, const std::string& gravity, const std::
          "contact_laws:\n  - normal: " + law + "\n" + rest;
 }
 
-void stepTo(Simulation& s, long steps) {
-  s.ensureForces();
-  while (s.steps() < steps) s.step();
-}
+using test::stepTo;
 
 double value(const Simulation& s, std::size_t k) { return s.protocol()->measurements()[k]->value(s); }
 
@@ -166,12 +163,8 @@ TEST(Measurements, AMassFluxPlaneObliqueToAPeriodicAxisIsRefused) {
       "boundaries:\n  - {type: periodic, axis: x}\n"
       "particles:\n  - {type: particle, species: g, position: [0, 0, 0], radius: 0.5 mm}\n"
       "measurements:\n  - {name: f, type: mass_flux, point: [0, 0, 0], normal: [1, 0, 1]}\n");
-  try {
-    test::planFromYaml("mass_flux_oblique", yaml);
-    FAIL() << "an oblique plane across a periodic axis must be refused";
-  } catch (const CaseError& e) {
-    EXPECT_NE(std::string(e.what()).find("normal to that axis"), std::string::npos) << e.what();
-  }
+  const std::string problem = test::buildProblem("mass_flux_oblique", yaml);
+  EXPECT_NE(problem.find("normal to that axis"), std::string::npos) << problem;
 }
 
 TEST(Measurements, AMassFluxIntervalSpanningACheckpointContinuesBitForBit) {
@@ -241,14 +234,9 @@ TEST(Measurements, TheCentreOfVolumeDiffersFromTheCentreOfMassWhenDensitiesDiffe
 
 TEST(Measurements, BadMeasurementsAreNamed) {
   const auto message = [](const std::string& measurement) {
-    try {
-      test::planFromYaml("measurement_bad", scene("1e-4 s", "[0, 0, 0]", "{type: linear_spring_dashpot, stiffness: 0.1}",
-                                                  "particles:\n  - {type: particle, species: g, position: [0, 0, 0], "
-                                                  "radius: 1 mm}\nmeasurements:\n  - " + measurement + "\n"));
-    } catch (const CaseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::buildProblem("measurement_bad", scene("1e-4 s", "[0, 0, 0]", "{type: linear_spring_dashpot, stiffness: 0.1}",
+                                                       "particles:\n  - {type: particle, species: g, position: [0, 0, 0], "
+                                                       "radius: 1 mm}\nmeasurements:\n  - " + measurement + "\n"));
   };
   EXPECT_NE(message("{name: f, type: front_position, component: z, bin_axis: z, bin_width: 1 cm}")
                 .find("'bin_axis' must differ from 'component'"),

@@ -10,6 +10,7 @@
 //   a dpmapp output and HDF5-only keys on a CSV table are clear errors at the key.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -161,18 +162,19 @@ TEST(ScenePreparation, ChecksumIsFnv1a64) {
   EXPECT_EQ(checksumOf(""), "fnv1a64:cbf29ce484222325");
   EXPECT_EQ(checksumOf("a"), "fnv1a64:af63dc4c8601ec8c");
   EXPECT_EQ(checksumOf("foobar"), "fnv1a64:85944171f73967e8");
-  // Longer than one read buffer (64 KiB): the pieces chain into the hash of the whole.
-  EXPECT_NE(checksumOf(std::string(70000, 'x')), checksumOf(std::string(70001, 'x')));
+  // Longer than one read buffer (64 KiB): the pieces chain into the hash of the whole, computed here in one go
+  // from the FNV-1a definition (offset basis 14695981039346656037, prime 1099511628211).
+  const std::string longText(70000, 'x');
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : longText) hash = (hash ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  EXPECT_EQ(checksumOf(longText), std::string("fnv1a64:") + hex);
 }
 
 TEST(ScenePreparation, ProblemsAreNamedAtTheKey) {
   auto message = [](const std::string& yaml) {
-    try {
-      test::planFromYaml("scene_bad", yaml);
-    } catch (const CaseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+    return test::buildProblem("scene_bad", yaml);
   };
   const std::string checksum = fileChecksum(source().file());
   EXPECT_EQ(message(targetCase(", checksum: \"" + checksum + "\"")), "accepted");

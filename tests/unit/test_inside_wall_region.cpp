@@ -59,7 +59,9 @@ std::string errorOf(const std::string& walls, const std::string& region) {
 }
 
 // Every one of n random points in `box` is inside the region exactly when `inside` says so.
-void expectMembership(const Region& region, const Box& box, const std::function<bool(const Vec3&)>& inside) {
+// Returns the fraction of the box's points inside (by `inside`): an estimate of the region's volume independent
+// of the region's own.
+double expectMembership(const Region& region, const Box& box, const std::function<bool(const Vec3&)>& inside) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   long long agreed = 0, in = 0;
@@ -72,6 +74,7 @@ void expectMembership(const Region& region, const Box& box, const std::function<
   }
   EXPECT_EQ(agreed, n);
   EXPECT_GT(in, n / 20) << "the test box should be well filled";
+  return static_cast<double>(in) / n;
 }
 
 const std::string kSpecies = "species: g";
@@ -93,11 +96,17 @@ TEST(InsideWallRegion, ACylinderWallsInsideIsTheInfiniteCylinderCutToTheDomain) 
 TEST(InsideWallRegion, AnObliqueCylinderHasAMonteCarloVolume) {
   const auto r = regionWithWalls("  - {type: cylinder, " + kSpecies + ", point: [0, 0, 0], axis: [1, 1, 0], radius: 0.8}\n",
                                  "{type: inside_wall, wall: 0}");
-  expectMembership(*r, kDomain, [](const Vec3& x) {
+  const double fraction = expectMembership(*r, kDomain, [](const Vec3& x) {
     const double along = (x.x() + x.y()) / std::sqrt(2.0);
     return x.squaredNorm() - along * along < 0.64;
   });
-  EXPECT_FALSE(r->volume().exact());
+  const RegionVolume v = r->volume();
+  EXPECT_FALSE(v.exact());
+  // The region's estimate against this test's (200,000 points of the 64 m^3 domain): within 4 combined
+  // standard errors.
+  const double boxVolume = 64, mine = fraction * boxVolume;
+  const double myError = boxVolume * std::sqrt(fraction * (1 - fraction) / 200'000);
+  EXPECT_NEAR(v.value, mine, 4 * std::hypot(v.standardError, myError));
 }
 
 TEST(InsideWallRegion, AnIntersectionWallsInsideIsItsConvexSolidWithItsExactVolume) {
