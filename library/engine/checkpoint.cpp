@@ -97,6 +97,9 @@ std::vector<fs::path> listCheckpoints(const fs::path& runFolder) {
   return files;
 }
 
+// The checkpoint keeps a sampling stage's state beside the outputs', under a name no output type has.
+static std::string samplingStageKey(std::size_t k) { return "stages[" + std::to_string(k) + "]"; }
+
 fs::path runFolderOf(const fs::path& checkpointFile) {
   return fs::absolute(checkpointFile).lexically_normal().parent_path().parent_path();
 }
@@ -117,6 +120,11 @@ CheckpointContents captureCheckpoint(const RunPlan& plan, const CaseSource& sour
     BinaryWriter state;
     plan.outputs[k]->saveState(state);
     c.outputs.push_back({plan.outputTypes.at(k), state.bytes()});
+  }
+  for (const auto& [k, stage] : plan.samplingStages()) {
+    BinaryWriter state;
+    stage->saveState(state);
+    c.outputs.push_back({samplingStageKey(k), state.bytes()});
   }
   c.runRecord = runRecord;
   return c;
@@ -181,6 +189,19 @@ void restoreCheckpoint(RunPlan& plan, const CheckpointContents& checkpoint, cons
       notes.push_back("outputs[" + std::to_string(k) + "] (" + plan.outputTypes.at(k) +
                       ") is new since the checkpoint: its files start now");
       plan.outputs[k]->open(runFolder);
+    }
+  }
+  for (const auto& [k, stage] : plan.samplingStages()) {
+    const std::string key = samplingStageKey(k);
+    const auto saved = std::find_if(checkpoint.outputs.begin(), checkpoint.outputs.end(),
+                                    [&](const auto& o) { return o.type == key; });
+    if (saved != checkpoint.outputs.end()) {
+      BinaryReader state(saved->state, "the checkpoint's state of stages[" + std::to_string(k) + "]");
+      stage->resume(runFolder, state);
+      state.expectEnd();
+    } else {
+      notes.push_back("stages[" + std::to_string(k) + "] is new since the checkpoint: it samples from now on");
+      stage->open(runFolder);
     }
   }
 }

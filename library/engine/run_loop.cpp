@@ -20,6 +20,8 @@ void writeDueOutputs(RunPlan& plan) {
   const Simulation& sim = *plan.simulation;
   for (std::size_t k = 0; k < plan.outputs.size(); ++k)
     if (plan.outputs[k]->due(sim) && sim.outputEnabled(k)) plan.outputs[k]->write(sim);
+  for (auto& [k, stage] : plan.samplingStages())
+    if (stage->due(sim)) stage->write(sim);
 }
 
 std::vector<std::filesystem::path> closeOutputs(RunPlan& plan) {
@@ -28,6 +30,10 @@ std::vector<std::filesystem::path> closeOutputs(RunPlan& plan) {
   for (std::size_t k = 0; k < plan.outputs.size(); ++k) {
     if (sim.outputEnabled(k)) plan.outputs[k]->write(sim);  // the final state (an output skips a step it wrote)
     for (auto& f : plan.outputs[k]->close(sim)) files.push_back(f);
+  }
+  for (auto& [k, stage] : plan.samplingStages()) {
+    stage->write(sim);
+    for (auto& f : stage->close(sim)) files.push_back(f);
   }
   return files;
 }
@@ -43,6 +49,7 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   auto recordIfNeeded = [&](double time, long steps) {
     bool needed = false;
     for (auto& out : plan.outputs) needed = needed || out->needsContacts(time, steps, dt, atEnd(time));
+    for (auto& [k, stage] : plan.samplingStages()) needed = needed || stage->needsContacts(time, steps, dt, atEnd(time));
     sim.recordContacts(needed);
   };
   auto writeDue = [&] { writeDueOutputs(plan); };
@@ -52,6 +59,7 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
     restoreCheckpoint(plan, *options.restart, folder, plan.notes);
   } else {
     for (auto& out : plan.outputs) out->open(folder);
+    for (auto& [k, stage] : plan.samplingStages()) stage->open(folder);
     recordIfNeeded(sim.time(), sim.steps());
     sim.ensureForces();
   }

@@ -206,17 +206,33 @@ std::string Hdf5File::stringAttribute(hid_t object, const std::string& name) con
 void Hdf5File::writeArray(hid_t group, const std::string& name, hid_t fileType, hid_t memoryType, const void* data,
                           std::uint64_t rows, std::uint64_t columns, const std::string& unit,
                           const std::string& description) const {
-  const hsize_t dims[2] = {rows, columns};
-  const H5Handle space(H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr), H5Sclose);
+  writeShaped(group, name, fileType, memoryType, data, columns > 1 ? std::vector<std::uint64_t>{rows, columns}
+                                                                   : std::vector<std::uint64_t>{rows},
+              unit, description);
+}
+
+void Hdf5File::writeShaped(hid_t group, const std::string& name, hid_t fileType, hid_t memoryType, const void* data,
+                           const std::vector<std::uint64_t>& shape, const std::string& unit,
+                           const std::string& description) const {
+  const std::vector<hsize_t> dims(shape.begin(), shape.end());
+  const H5Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   const H5Handle properties = untimed(H5P_DATASET_CREATE);
   const H5Handle d(H5Dcreate2(group, name.c_str(), fileType, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
                    H5Dclose);
   if (!d.valid()) fail("cannot create dataset '" + name + "' in");
+  std::uint64_t values = 1;
+  for (auto n : shape) values *= n;
   // An empty dataset (no contacts) has its shape, (0,) or (0, 3), and nothing to write.
-  if (rows > 0 && H5Dwrite(d.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+  if (values > 0 && H5Dwrite(d.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail("cannot write dataset '" + name + "' in");
   setAttribute(d.get(), "unit", unit);
   setAttribute(d.get(), "description", description);
+}
+
+void Hdf5File::writeReals(hid_t group, const std::string& name, const std::vector<double>& values,
+                          const std::vector<std::uint64_t>& shape, const std::string& unit,
+                          const std::string& description) const {
+  writeShaped(group, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), shape, unit, description);
 }
 
 void Hdf5File::writeColumn(hid_t group, const std::string& name, const std::vector<double>& values,
@@ -294,6 +310,13 @@ std::vector<std::int32_t> Hdf5File::readInt32s(hid_t group, const std::string& n
   const std::uint64_t rows = rowsOf(group, name, 1);
   std::vector<std::int32_t> values(rows);
   readArray(group, name, H5T_NATIVE_INT32, values.data(), rows);
+  return values;
+}
+
+std::vector<std::uint64_t> Hdf5File::readUInt64s(hid_t group, const std::string& name) const {
+  const std::uint64_t rows = rowsOf(group, name, 1);
+  std::vector<std::uint64_t> values(rows);
+  readArray(group, name, H5T_NATIVE_UINT64, values.data(), rows);
   return values;
 }
 

@@ -73,10 +73,15 @@ class Hdf5File {
   void writeVectors(hid_t group, const std::string& name, const std::vector<Vec3>& values, const std::string& unit,
                     const std::string& description) const;
 
+  // A dataset of any shape (row-major, the last index fastest), with its `unit` and `description`.
+  void writeReals(hid_t group, const std::string& name, const std::vector<double>& values,
+                  const std::vector<std::uint64_t>& shape, const std::string& unit, const std::string& description) const;
+
   // A dataset read whole, converted to the memory type: n values, or n x 3 flattened row by row for vectors
   // (`columns` 1 or 3: a dataset of another shape is refused).
   std::vector<double> readReals(hid_t group, const std::string& name, std::uint64_t columns = 1) const;
   std::vector<std::int32_t> readInt32s(hid_t group, const std::string& name) const;
+  std::vector<std::uint64_t> readUInt64s(hid_t group, const std::string& name) const;
   std::vector<Vec3> readVectors(hid_t group, const std::string& name) const;
 
   // 1-D datasets that grow by one value per snapshot (/time, /step).
@@ -93,6 +98,8 @@ class Hdf5File {
 
  private:
   Hdf5File(std::filesystem::path path, H5Handle file) : path_(std::move(path)), file_(std::move(file)) {}
+  void writeShaped(hid_t group, const std::string& name, hid_t fileType, hid_t memoryType, const void* data,
+                   const std::vector<std::uint64_t>& shape, const std::string& unit, const std::string& description) const;
   void writeArray(hid_t group, const std::string& name, hid_t fileType, hid_t memoryType, const void* data,
                   std::uint64_t rows, std::uint64_t columns, const std::string& unit, const std::string& description) const;
   void readArray(hid_t group, const std::string& name, hid_t memoryType, void* data, std::uint64_t rows) const;

@@ -114,7 +114,7 @@ void writeContacts(const Hdf5File& f, hid_t snapshot, const std::vector<ContactR
   std::vector<std::uint64_t> first(n), second(n);
   std::vector<std::int32_t> wall(n);
   std::vector<Vec3> point(n), normal(n), normalForce(n), tangentialForce(n);
-  std::vector<double> overlap(n);
+  std::vector<double> overlap(n), startOffset(n);
   for (std::size_t k = 0; k < n; ++k) {
     const ContactRecord& c = contacts[k];
     first[k] = c.first;
@@ -125,6 +125,7 @@ void writeContacts(const Hdf5File& f, hid_t snapshot, const std::vector<ContactR
     normalForce[k] = c.normalForce;
     tangentialForce[k] = c.tangentialForce;
     overlap[k] = c.overlap;
+    startOffset[k] = c.startOffset;
   }
   const hid_t g = group.get();
   f.writeColumn(g, "first", first, "1", "id of the particle the forces act on");
@@ -135,6 +136,9 @@ void writeContacts(const Hdf5File& f, hid_t snapshot, const std::vector<ContactR
   f.writeVectors(g, "normal_force", normalForce, "N", "force on 'first' along the normal (the reaction acts on 'second')");
   f.writeVectors(g, "tangential_force", tangentialForce, "N", "force on 'first' across the normal (friction)");
   f.writeColumn(g, "overlap", overlap, "m", "overlap of the two surfaces (negative: apart, within an adhesion range)");
+  f.writeColumn(g, "start_offset", startOffset, "m",
+                "the part of the overlap the initial-overlap offset takes out of the force law (0 without it): the "
+                "centres are r1 + r2 - overlap - start_offset apart");
 }
 
 class Hdf5Output final : public Output {

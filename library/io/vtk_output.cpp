@@ -16,27 +16,13 @@
 #include "io/snapshot_files.hpp"
 #include "io/snapshot_schedule.hpp"
 #include "io/vtk_datasets.hpp"
+#include "io/vtk_write.hpp"
 #include "registry/factory.hpp"
 
 namespace dpm {
 namespace {
 
 constexpr std::uint32_t kStateVersion = 1;
-
-template <class Writer, class Data>
-void writeVtk(const std::filesystem::path& target, Data data) {
-  const auto temporary = temporaryPathFor(target);
-  auto writer = vtkSmartPointer<Writer>::New();
-  writer->SetFileName(temporary.c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToAppended();
-  if (writer->Write() != 1) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw RunError("VTK could not write '" + target.string() + "' (disk full or no permission?)");
-  }
-  commitFile(temporary, target);
-}
 
 // One kind of snapshot file and its .pvd: "particles" -> particles_000000.vtu ... and particles.pvd.
 struct Series {

@@ -177,6 +177,10 @@ class SchemaWriter {
       case ParamType::Name:
       case ParamType::Reference: s = {{"type", "string"}}; break;
       case ParamType::Choice: s = {{"enum", p.choices}}; break;
+      case ParamType::ChoiceList:  // a list, or the words in one text ("density velocity")
+        s = {{"anyOf", {{{"type", "array"}, {"items", {{"enum", p.choices}}}, {"minItems", 1}, {"uniqueItems", true}},
+                        {{"type", "string"}, {"minLength", 1}}}}};
+        break;
       case ParamType::Vector3: s = vectorSchema(quantitySchema(p.dimension, p.range)); break;
       case ParamType::RealList:
         s = {{"anyOf",

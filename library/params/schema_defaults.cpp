@@ -64,6 +64,7 @@ std::optional<json> defaultJson(const ParamSpec& p) {
     case ParamType::Vector3:
     case ParamType::VectorFunction: return list(text, 3);
     case ParamType::RealList: return list(text, std::nullopt);
+    case ParamType::ChoiceList:
     case ParamType::ReferenceList: {
       json a = json::array();
       for (const auto& item : parts(text)) a.push_back(item);

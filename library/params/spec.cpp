@@ -31,6 +31,11 @@ std::string ParamSpec::typeName() const {
       for (const auto& c : choices) s += (s.empty() ? "" : "|") + c;
       return s;
     }();
+    case ParamType::ChoiceList: return "list of words from " + [this] {
+      std::string s;
+      for (const auto& c : choices) s += (s.empty() ? "" : "|") + c;
+      return s;
+    }();
     case ParamType::Vector3: return "3-vector" + unit;
     case ParamType::RealList: return "list of numbers" + unit;
     case ParamType::VectorList: return "list of 3-vectors" + unit;
@@ -91,6 +96,11 @@ ParamSpec& Spec::string(std::string name, std::string doc) {
 }
 ParamSpec& Spec::choice(std::string name, std::vector<std::string> choices, std::string doc) {
   auto& p = add(std::move(name), ParamType::Choice, std::move(doc));
+  p.choices = std::move(choices);
+  return p;
+}
+ParamSpec& Spec::choices(std::string name, std::vector<std::string> choices, std::string doc) {
+  auto& p = add(std::move(name), ParamType::ChoiceList, std::move(doc));
   p.choices = std::move(choices);
   return p;
 }

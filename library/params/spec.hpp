@@ -19,6 +19,7 @@ enum class ParamType {
   Bool,
   String,
   Choice,          // one of a fixed list of words
+  ChoiceList,      // a list of words from a fixed list (each at most once)
   Vector3,         // three numbers
   RealList,        // a list of numbers, each optionally with a unit of the declared dimension
   VectorList,      // a list of 3-vectors
@@ -116,6 +117,7 @@ class Spec {
   ParamSpec& boolean(std::string name, std::string doc);
   ParamSpec& string(std::string name, std::string doc);
   ParamSpec& choice(std::string name, std::vector<std::string> choices, std::string doc);
+  ParamSpec& choices(std::string name, std::vector<std::string> choices, std::string doc);
   ParamSpec& vector(std::string name, Dimension d, std::string doc);
   ParamSpec& reals(std::string name, Dimension d, std::string doc);
   ParamSpec& vectors(std::string name, Dimension d, std::string doc);

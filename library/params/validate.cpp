@@ -1,5 +1,6 @@
 #include "params/validate.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <map>
@@ -311,6 +312,34 @@ class Validator {
         diag_.error(inside(n), "'" + p.name + "' in " + context + ": unknown choice '" + text + "'" +
                                    (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (choices: " +
                                    quotedList(p.choices) + ")");
+        return;
+      }
+      case ParamType::ChoiceList: {
+        std::vector<Node> items = n.isSequence() ? n.items : std::vector<Node>{};
+        if (n.isScalar()) items = splitScalar(n);  // "density velocity" or "density, velocity"
+        if (items.empty()) {
+          diag_.error(n.where, "'" + p.name + "' in " + context + " must be a non-empty list of words from " +
+                                   quotedList(p.choices) + ", got " + (n.isSequence() ? "an empty list" : n.kindName()));
+          return;
+        }
+        std::vector<std::string> words;
+        for (const auto& item : items) {
+          if (!scalar(item, p, context, "a list of words")) return;
+          const std::string text = trim(item.scalar);
+          if (std::find(p.choices.begin(), p.choices.end(), text) == p.choices.end()) {
+            const std::string guess = closestMatch(text, p.choices);
+            diag_.error(item.where, "'" + p.name + "' in " + context + ": unknown choice '" + text + "'" +
+                                        (guess.empty() ? "" : "; did you mean '" + guess + "'?") + " (choices: " +
+                                        quotedList(p.choices) + ")");
+            return;
+          }
+          if (std::find(words.begin(), words.end(), text) != words.end()) {
+            diag_.error(item.where, "'" + p.name + "' in " + context + " lists '" + text + "' twice");
+            return;
+          }
+          words.push_back(text);
+        }
+        out.set(p.name, words, at);
         return;
       }
       case ParamType::Vector3:

@@ -35,6 +35,7 @@ void registerBuiltinComponents(Catalog& catalog) {
   registerCsvOutputs(catalog);
   registerHdf5Output(catalog);
   registerStages(catalog);
+  registerCgStage(catalog);
 }
 
 }  // namespace dpm

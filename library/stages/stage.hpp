@@ -8,6 +8,7 @@
 namespace dpm {
 
 class Catalog;
+class Output;
 class Simulation;
 
 class Stage {
@@ -17,8 +18,12 @@ class Stage {
   virtual std::vector<std::string> fileNames() const = 0;
   // Returns the files it wrote.
   virtual std::vector<std::filesystem::path> run(const Simulation& simulation, const std::filesystem::path& folder) = 0;
+  // A stage that samples the running simulation (coarse-graining) is also an output: the run loop drives it
+  // like one (schedule, contacts, checkpoint, close), whatever events do to the case's outputs.
+  virtual Output* duringRun() { return nullptr; }
 };
 
 void registerStages(Catalog& catalog);
+void registerCgStage(Catalog& catalog);  // cg/cg_stage.cpp
 
 }  // namespace dpm

@@ -1,0 +1,130 @@
+#include "cg/cg_kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace dpm {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The integral of exp(-r^2 / 2w^2) over the ball r < c in `dims` dimensions: (2 pi w^2)^(D/2) P(D/2, c^2/2w^2),
+// P the regularised lower incomplete gamma function, in closed form for D = 1, 2, 3.
+double truncatedGaussianMass(double w, double c, int dims) {
+  const double q = c / (std::sqrt(2.0) * w);
+  switch (dims) {
+    case 1: return std::sqrt(2 * kPi) * w * std::erf(q);
+    case 2: return 2 * kPi * w * w * (1 - std::exp(-q * q));
+    default:
+      return std::pow(2 * kPi * w * w, 1.5) * (std::erf(q) - 2 / std::sqrt(kPi) * q * std::exp(-q * q));
+  }
+}
+
+// The ball's volume in D dimensions: 2c, pi c^2, 4/3 pi c^3.
+double ballVolume(double c, int dims) {
+  switch (dims) {
+    case 1: return 2 * c;
+    case 2: return kPi * c * c;
+    default: return 4.0 / 3.0 * kPi * c * c * c;
+  }
+}
+
+// Lucy's prefactor: the integral of (1 + 3u)(1 - u)^3 over the ball is 4c/5, pi c^2/5, 16 pi c^3/105.
+double lucyNorm(double c, int dims) {
+  switch (dims) {
+    case 1: return 5.0 / (4 * c);
+    case 2: return 5.0 / (kPi * c * c);
+    default: return 105.0 / (16 * kPi * c * c * c);
+  }
+}
+
+// Six-point Gauss-Legendre nodes and weights on [-1, 1].
+constexpr double kNodes[6] = {-0.932469514203152, -0.661209386466265, -0.238619186083197,
+                              0.238619186083197,  0.661209386466265,  0.932469514203152};
+constexpr double kWeights[6] = {0.171324492379170, 0.360761573048139, 0.467913934572691,
+                                0.467913934572691, 0.360761573048139, 0.171324492379170};
+
+}  // namespace
+
+CgKernel::CgKernel(CgKernelType type, double width, double cutoff, int dims)
+    : type_(type), width_(width), cutoff_(type == CgKernelType::Gaussian ? cutoff : width), dims_(dims) {
+  if (dims_ == 0) return;
+  switch (type_) {
+    case CgKernelType::Gaussian: norm_ = 1 / truncatedGaussianMass(width_, cutoff_, dims_); break;
+    case CgKernelType::Lucy: norm_ = lucyNorm(cutoff_, dims_); break;
+    case CgKernelType::Heaviside: norm_ = 1 / ballVolume(cutoff_, dims_); break;
+  }
+}
+
+double CgKernel::radial(double r) const {
+  switch (type_) {
+    case CgKernelType::Gaussian: return norm_ * std::exp(-r * r / (2 * width_ * width_));
+    case CgKernelType::Lucy: {
+      const double u = r / cutoff_, m = 1 - u;
+      return norm_ * (1 + 3 * u) * m * m * m;
+    }
+    case CgKernelType::Heaviside: break;
+  }
+  return norm_;
+}
+
+double CgKernel::value(double r2) const {
+  if (dims_ == 0) return 1;
+  if (r2 >= cutoff_ * cutoff_) return 0;
+  if (type_ == CgKernelType::Gaussian) return norm_ * std::exp(-r2 / (2 * width_ * width_));
+  return radial(std::sqrt(r2));
+}
+
+double CgKernel::gradientOverR(double r2) const {
+  if (dims_ == 0 || r2 >= cutoff_ * cutoff_) return 0;
+  switch (type_) {
+    case CgKernelType::Gaussian: return -norm_ * std::exp(-r2 / (2 * width_ * width_)) / (width_ * width_);
+    case CgKernelType::Lucy: {
+      const double m = 1 - std::sqrt(r2) / cutoff_;  // d/dr of (1 + 3u)(1 - u)^3 is -12 u (1 - u)^2 / c
+      return -12 * norm_ * m * m / (cutoff_ * cutoff_);
+    }
+    case CgKernelType::Heaviside: break;
+  }
+  return 0;
+}
+
+double CgKernel::lineIntegral(const double* p, const double* b) const {
+  if (dims_ == 0) return 1;
+  double pp = 0, pb = 0, bb = 0;
+  for (int a = 0; a < dims_; ++a) pp += p[a] * p[a], pb += p[a] * b[a], bb += b[a] * b[a];
+  const double c2 = cutoff_ * cutoff_;
+  if (bb < 1e-300) return value(pp);
+  // |p + s b|^2 = d2 + (s - s0)^2 bb: the segment's closest approach d2 at s0; inside the ball for |s - s0| < h.
+  const double s0 = -pb / bb, d2 = std::max(0.0, pp - pb * pb / bb);
+  if (d2 >= c2) return 0;
+  const double h = std::sqrt((c2 - d2) / bb);
+  const double lo = std::max(0.0, s0 - h), hi = std::min(1.0, s0 + h);
+  if (hi <= lo) return 0;
+  switch (type_) {
+    case CgKernelType::Heaviside: return norm_ * (hi - lo);
+    case CgKernelType::Gaussian: {
+      const double L = std::sqrt(bb), k = L / (std::sqrt(2.0) * width_);
+      return norm_ * std::exp(-d2 / (2 * width_ * width_)) * std::sqrt(kPi) / (2 * k) *
+             (std::erf(k * (hi - s0)) - std::erf(k * (lo - s0)));
+    }
+    case CgKernelType::Lucy: break;
+  }
+  // Lucy: Gauss-Legendre on each side of the closest approach, where |p + s b| has its kink when d2 = 0 (on
+  // each side the integrand is then a polynomial of degree 4 in s, integrated exactly).
+  double sum = 0;
+  auto piece = [&](double a, double z) {
+    if (z <= a) return;
+    const double mid = 0.5 * (a + z), half = 0.5 * (z - a);
+    for (int q = 0; q < 6; ++q) {
+      const double s = mid + half * kNodes[q];
+      sum += half * kWeights[q] * radial(std::sqrt(d2 + (s - s0) * (s - s0) * bb));
+    }
+  };
+  const double split = std::clamp(s0, lo, hi);
+  piece(lo, split);
+  piece(split, hi);
+  return sum;
+}
+
+}  // namespace dpm

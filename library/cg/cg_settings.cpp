@@ -1,0 +1,185 @@
+#include "cg/cg_settings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cg/cg_fields.hpp"
+#include "core/diagnostics.hpp"
+#include "core/text.hpp"
+#include "engine/build_context.hpp"
+#include "io/snapshot_schedule.hpp"
+#include "params/common_specs.hpp"
+#include "params/params.hpp"
+#include "params/spec.hpp"
+
+namespace dpm {
+namespace {
+
+const std::vector<std::string> kAverages = {"none", "x", "y", "z", "xy", "xz", "yz", "xyz"};
+
+std::vector<std::string> fieldNames() {
+  std::vector<std::string> names;
+  for (const auto& f : cgFieldCatalog()) names.push_back(f.name);
+  return names;
+}
+
+}  // namespace
+
+void declareCgKeys(Spec& s) {
+  s.string("file", "base name of the stage's files in the run folder: FILE.h5, FILE_NNNNNN.vti with FILE.pvd, FILE.csv")
+      .byDefault("cg");
+  s.choice("kernel", {"gaussian", "lucy", "heaviside"},
+           "the coarse-graining function: gaussian (width = standard deviation, cut at 'cutoff' widths), lucy "
+           "(width = support radius; smooth), heaviside (width = support radius; no gradient fields)")
+      .byDefault("gaussian");
+  s.real("width", Dimension::Length(), "the kernel's width as a length (give this or width_in_diameters)")
+      .optional()
+      .in(Range::positive());
+  s.real("width_in_diameters", Dimension::none(),
+         "the kernel's width in mean particle diameters (the number mean of the stage's particles in its first sample)")
+      .optional()
+      .in(Range::positive());
+  s.real("cutoff", Dimension::none(), "the Gaussian kernel's support radius, in widths (normalised over it)")
+      .byDefault("3")
+      .in(Range::atLeast(1));
+  s.choice("average", kAverages,
+           "the directions averaged over (their extent: the domain's, or min/max); the others are resolved on the grid")
+      .byDefault("none");
+  s.reals("points", Dimension::none(),
+          "grid points along each resolved direction, in x, y, z order (e.g. [50] with average: xy); points sit at "
+          "the centres of equal cells")
+      .optional();
+  s.vector("min", Dimension::Length(), "lower corner of the grid and of the averaged range (default: the domain's)")
+      .optional();
+  s.vector("max", Dimension::Length(), "upper corner of the grid and of the averaged range (default: the domain's)")
+      .optional();
+  s.references("species", "species", "the species coarse-grained (default: all); held particles never are (boundary)")
+      .optional();
+  s.boolean("per_species", "also every field of each species on its own (datasets under the species' name)")
+      .byDefault("false");
+  s.choices("fields", fieldNames(), "the fields written (docs/coarse-graining.md defines each)")
+      .byDefault("volume_fraction density velocity kinetic_stress contact_stress stress");
+  s.choice("mode", {"instantaneous", "average"},
+           "instantaneous: one frame per sample; average: the samples of each window averaged into one frame")
+      .byDefault("average");
+  s.real("start", Dimension::Time(), "the first time sampled").byDefault("0 s").in(Range::nonNegative());
+  s.real("end", Dimension::Time(), "the last time sampled (default: the end time)").optional().in(Range::positive());
+  s.real("window", Dimension::Time(), "mode average: one frame per window of this length from start (default: one "
+                                      "frame over start..end)")
+      .optional()
+      .in(Range::positive());
+  declareScheduleKeys(s, "samples", "end_time / 100");
+  s.choices("formats", {"hdf5", "vtk", "csv"},
+            "what is written: hdf5 (every frame, docs/coarse-graining.md), vtk (image data series for ParaView), csv "
+            "(one resolved direction or none). Default: hdf5 and csv with at most one resolved direction, hdf5 and vtk "
+            "otherwise")
+      .optional();
+}
+
+CgSettings readCgSettings(const Params& p, const BuildContext& context) {
+  requirePlainFileName(p, "file");
+  requireOneSchedule(p);
+  Diagnostics errors;
+  CgSettings s;
+  s.where = p.where;
+  s.file = p.string("file");
+  const std::string& kernel = p.string("kernel");
+  s.kernel = kernel == "lucy" ? CgKernelType::Lucy : kernel == "heaviside" ? CgKernelType::Heaviside
+                                                                             : CgKernelType::Gaussian;
+  if (p.has("width") && p.has("width_in_diameters"))
+    errors.error(p.whereOf("width_in_diameters"), "give the kernel's width as 'width' or as 'width_in_diameters', not both");
+  if (p.has("width")) s.width = p.real("width"), s.widthWhere = p.whereOf("width");
+  if (p.has("width_in_diameters")) s.widthInDiameters = p.real("width_in_diameters"), s.widthWhere = p.whereOf("width_in_diameters");
+  s.cutoffInWidths = p.real("cutoff");
+
+  const std::string& average = p.string("average");
+  for (int a = 0; a < 3; ++a)
+    if (average == "none" || average.find(static_cast<char>('x' + a)) == std::string::npos) s.resolved.push_back(a);
+  // Averaged over every direction, the kernel is the constant 1/V: it needs no width.
+  if (!p.has("width") && !p.has("width_in_diameters")) {
+    if (!s.resolved.empty())
+      errors.error(p.where, "the kernel's width is missing: give 'width' (a length) or 'width_in_diameters'");
+    s.width = 1;
+  }
+  s.bounds.min = p.has("min") ? p.vector("min") : context.domain.min;
+  s.bounds.max = p.has("max") ? p.vector("max") : context.domain.max;
+  for (int a = 0; a < 3; ++a) {
+    const char* key = "min";
+    if (s.bounds.max[a] <= s.bounds.min[a])
+      errors.error(p.whereOf("max"), "the grid's max must exceed its min along " + std::string(1, char('x' + a)));
+    else if (s.bounds.min[a] < context.domain.min[a] - 1e-12 * context.domain.size()[a] ||
+             s.bounds.max[a] > context.domain.max[a] + 1e-12 * context.domain.size()[a]) {
+      key = s.bounds.min[a] < context.domain.min[a] ? "min" : "max";
+      errors.error(p.whereOf(key), "the grid does not fit the domain along " + std::string(1, char('x' + a)) + ": [" +
+                                       formatNumber(s.bounds.min[a]) + ", " + formatNumber(s.bounds.max[a]) +
+                                       "] m against the domain's [" + formatNumber(context.domain.min[a]) + ", " +
+                                       formatNumber(context.domain.max[a]) + "] m");
+    }
+  }
+  s.periodic.assign(3, 0);
+  for (int a = 0; a < 3; ++a) {
+    s.periodic[static_cast<std::size_t>(a)] = context.topology.periodic[static_cast<std::size_t>(a)];
+    s.period[a] = context.domain.size()[a];
+    s.periodStart[a] = context.domain.min[a];
+  }
+  if (!s.resolved.empty() && !p.has("points"))
+    errors.error(p.where, "'points' is missing: give the grid points along " + std::to_string(s.resolved.size()) +
+                              " resolved direction(s) (average: " + average + ")");
+  if (p.has("points")) {
+    const auto& counts = p.reals("points");
+    if (counts.size() != s.resolved.size())
+      errors.error(p.whereOf("points"), "'points' has " + std::to_string(counts.size()) + " counts, and average: " +
+                                            average + " leaves " + std::to_string(s.resolved.size()) +
+                                            " direction(s) resolved: give one count per resolved direction");
+    double total = 1;
+    for (double c : counts) {
+      if (c < 1 || c != std::floor(c) || c > 1e6)
+        errors.error(p.whereOf("points"), "grid point counts must be whole numbers from 1 to 1,000,000, got " + formatNumber(c));
+      total *= c;
+      s.points.push_back(static_cast<long>(c));
+    }
+    if (total > 5e7)
+      errors.error(p.whereOf("points"), "the grid has " + formatNumber(total) + " points: more than 50 million would "
+                                                                             "not fit in memory with its fields");
+  }
+
+  const auto& species = context.species;
+  s.hasSpecies.assign(static_cast<std::size_t>(species.size()), p.has("species") ? 0 : 1);
+  for (int k = 0; k < species.size(); ++k) s.speciesNames.push_back(species[k].name);
+  if (p.has("species"))
+    for (const auto& name : p.strings("species")) s.hasSpecies[static_cast<std::size_t>(species.index(name))] = 1;
+  s.perSpecies = p.boolean("per_species");
+
+  s.fields = p.strings("fields");
+  s.fieldsWhere = p.whereOf("fields");
+  for (const auto& name : s.fields) {
+    const CgFieldInfo* f = findCgField(name);
+    if (f && f->needsGradient && s.kernel == CgKernelType::Heaviside)
+      errors.error(s.fieldsWhere, "the field '" + name + "' needs the kernel's gradient, and the heaviside kernel has "
+                                  "none (it is a step): use kernel: lucy or gaussian");
+  }
+
+  s.mode = p.string("mode") == "instantaneous" ? CgTimeMode::Instantaneous : CgTimeMode::Average;
+  s.start = p.real("start");
+  s.end = p.has("end") ? p.real("end") : context.endTime;
+  if (s.end < s.start) errors.error(p.whereOf("end"), "'end' is before 'start'");
+  if (p.has("window")) {
+    if (s.mode != CgTimeMode::Average)
+      errors.error(p.whereOf("window"), "'window' is for mode: average (mode: instantaneous writes every sample)");
+    s.window = p.real("window");
+  }
+  const bool profile = s.resolved.size() <= 1;
+  s.hdf5 = true, s.vtk = !profile, s.csv = profile;
+  if (p.has("formats")) {
+    const auto& f = p.strings("formats");
+    auto has = [&](const char* w) { return std::find(f.begin(), f.end(), w) != f.end(); };
+    s.hdf5 = has("hdf5"), s.vtk = has("vtk"), s.csv = has("csv");
+    if (s.csv && !profile)
+      errors.error(p.whereOf("formats"), "csv holds profiles: it needs at most one resolved direction, and average: " +
+                                             average + " resolves " + std::to_string(s.resolved.size()));
+  }
+  if (!errors.empty()) throw CaseError(errors);
+  return s;
+}
+
+}  // namespace dpm

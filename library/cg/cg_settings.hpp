@@ -1,0 +1,46 @@
+#pragma once
+// A coarse-graining stage as the case declares it (type 'cg' under 'stages'; docs/coarse-graining.md).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cg/cg_kernel.hpp"
+#include "core/box.hpp"
+#include "core/location.hpp"
+
+namespace dpm {
+
+class BuildContext;
+class Params;
+class Spec;
+
+enum class CgTimeMode { Instantaneous, Average };
+
+struct CgSettings {
+  std::string file;  // base name of the stage's files in the run folder
+  CgKernelType kernel = CgKernelType::Gaussian;
+  double width = 0;             // m, when given as a length
+  double widthInDiameters = 0;  // when given in mean particle diameters (of the first sample's particles)
+  double cutoffInWidths = 3;    // the Gaussian's support, in widths
+  std::vector<int> resolved;    // axes 0..2 with grid points
+  std::vector<long> points;     // per resolved axis
+  Box bounds;                   // the grid's extent (resolved) and the averaged range (the rest)
+  std::vector<char> periodic;   // per axis 0..2
+  Vec3 period = Vec3::Zero(), periodStart = Vec3::Zero();  // the domain's lengths and lower corner
+  std::vector<char> hasSpecies;  // by species index
+  std::vector<std::string> speciesNames;  // all of the case's, by index
+  bool perSpecies = false;
+  std::vector<std::string> fields;
+  CgTimeMode mode = CgTimeMode::Average;
+  double start = 0, end = 0;  // s: the samples taken
+  double window = 0;          // s: one averaged frame per window (0: one frame over [start, end])
+  bool hdf5 = true, vtk = false, csv = false;
+  SourceLocation where, fieldsWhere, widthWhere;
+};
+
+// Declares the stage's keys (the sampling schedule keys too).
+void declareCgKeys(Spec& s);
+// Reads and checks them; throws CaseError naming the key.
+CgSettings readCgSettings(const Params& p, const BuildContext& context);
+
+}  // namespace dpm

@@ -1,0 +1,228 @@
+#include "cg/cg_writers.hpp"
+
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkXMLImageDataWriter.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/diagnostics.hpp"
+#include "core/text.hpp"
+#include "io/binary_stream.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/hdf5_layout.hpp"
+#include "io/vtk_write.hpp"
+
+namespace dpm {
+namespace {
+
+constexpr const char* kCgFormatName = "dpmapp-cg";
+const char* const kAxisNames[3] = {"x", "y", "z"};
+
+std::string numbered(const std::string& base, std::uint64_t k, const std::string& extension) {
+  return base + "_" + snapshotGroupName(k) + extension;
+}
+
+}  // namespace
+
+std::string cgValueName(const CgFieldValues& f) { return f.group.empty() ? f.info->name : f.info->name + "_" + f.group; }
+
+std::vector<std::string> cgComponentNames(const CgFieldValues& f, const std::vector<std::string>& speciesNames) {
+  if (f.info->components < 0) return speciesNames;
+  if (f.components == 1) return {""};
+  if (f.components == 3) return {"x", "y", "z"};
+  if (f.components == 4) return {"1", "2", "3", "4"};
+  std::vector<std::string> names;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) names.push_back(std::string(kAxisNames[a]) + kAxisNames[b]);
+  return names;
+}
+
+CgWriters::CgWriters(const CgSettings& settings, const CgGrid& grid) : settings_(settings), grid_(grid) {}
+
+std::vector<std::string> CgWriters::fileNames() const {
+  std::vector<std::string> names;
+  if (settings_.hdf5) names.push_back(settings_.file + ".h5");
+  if (settings_.vtk) names.push_back(settings_.file + "_*.vti"), names.push_back(settings_.file + ".pvd");
+  if (settings_.csv) names.push_back(settings_.file + ".csv");
+  return names;
+}
+
+std::vector<std::filesystem::path> CgWriters::files() const {
+  std::vector<std::filesystem::path> files;
+  if (settings_.hdf5) files.push_back(folder_ / (settings_.file + ".h5"));
+  if (settings_.vtk) files.push_back(folder_ / (settings_.file + ".pvd"));
+  if (settings_.csv) files.push_back(folder_ / (settings_.file + ".csv"));
+  return files;
+}
+
+void CgWriters::open(const std::filesystem::path& folder) {
+  folder_ = folder;
+  frames_ = 0;
+  csvBytes_ = 0;
+  if (settings_.hdf5) {
+    Hdf5File f = Hdf5File::create(folder_ / (settings_.file + ".h5"));
+    f.setAttribute(f.root(), "format", std::string(kCgFormatName));
+    f.setAttribute(f.root(), "layout_version", std::int32_t{1});
+    const char* kernels[] = {"gaussian", "lucy", "heaviside"};
+    f.setAttribute(f.root(), "kernel", std::string(kernels[static_cast<int>(settings_.kernel)]));
+    f.setAttribute(f.root(), "mode", std::string(settings_.mode == CgTimeMode::Average ? "average" : "instantaneous"));
+    std::string resolved, averaged;
+    for (int a = 0; a < 3; ++a) {
+      const bool isResolved = std::find(settings_.resolved.begin(), settings_.resolved.end(), a) != settings_.resolved.end();
+      (isResolved ? resolved : averaged) += kAxisNames[a];
+    }
+    f.setAttribute(f.root(), "resolved", resolved);
+    f.setAttribute(f.root(), "averaged", averaged);
+    const H5Handle grid = f.createGroup(f.root(), "grid");
+    for (const CgAxis& a : grid_.axes()) {
+      std::vector<double> x(static_cast<std::size_t>(a.points));
+      for (long k = 0; k < a.points; ++k) x[static_cast<std::size_t>(k)] = a.coordinate(k);
+      f.writeColumn(grid.get(), kAxisNames[a.axis], x, "m", "grid point coordinates (cell centres)");
+    }
+    std::vector<double> lo = {settings_.bounds.min.x(), settings_.bounds.min.y(), settings_.bounds.min.z()};
+    std::vector<double> hi = {settings_.bounds.max.x(), settings_.bounds.max.y(), settings_.bounds.max.z()};
+    f.writeColumn(grid.get(), "min", lo, "m", "lower corner of the grid and the averaged range");
+    f.writeColumn(grid.get(), "max", hi, "m", "upper corner of the grid and the averaged range");
+    f.createGroup(f.root(), "frames");
+    f.flushAndClose();
+  }
+  if (settings_.vtk) pvd_.emplace(folder_ / (settings_.file + ".pvd"));
+  if (settings_.csv) {
+    std::ofstream(folder_ / (settings_.file + ".csv"), std::ios::trunc);
+  }
+}
+
+void CgWriters::write(const CgFrame& frame, const CgKernel& kernel) {
+  if (settings_.hdf5) writeHdf5(frame, kernel);
+  if (settings_.vtk) writeVti(frame);
+  if (settings_.csv) writeCsv(frame);
+  ++frames_;
+}
+
+void CgWriters::writeHdf5(const CgFrame& frame, const CgKernel& kernel) const {
+  Hdf5File f = Hdf5File::openForAppend(folder_ / (settings_.file + ".h5"));
+  const H5Handle frames = f.openGroup(f.root(), "frames");
+  const H5Handle g = f.createGroup(frames.get(), snapshotGroupName(frame.number));
+  f.setAttribute(g.get(), "time", frame.time);
+  f.setAttribute(g.get(), "first_time", frame.firstTime);
+  f.setAttribute(g.get(), "last_time", frame.lastTime);
+  f.setAttribute(g.get(), "samples", static_cast<std::int64_t>(frame.samples));
+  f.setAttribute(g.get(), "width", kernel.width());
+  f.setAttribute(g.get(), "cutoff", kernel.cutoff());
+  // Shape: the resolved axes with the last one first (z, y, x: C order, x fastest), then the components.
+  std::vector<std::uint64_t> shape;
+  for (auto a = grid_.axes().rbegin(); a != grid_.axes().rend(); ++a) shape.push_back(static_cast<std::uint64_t>(a->points));
+  for (const CgFieldValues& v : frame.fields) {
+    auto s = shape;
+    if (v.components > 1 || shape.empty()) s.push_back(static_cast<std::uint64_t>(v.components));
+    hid_t parent = g.get();
+    H5Handle species;
+    if (!v.group.empty()) {
+      species = f.exists(g.get(), v.group) ? f.openGroup(g.get(), v.group) : f.createGroup(g.get(), v.group);
+      parent = species.get();
+    }
+    f.writeReals(parent, v.info->name, v.values, s, v.info->unit, v.info->description);
+  }
+  f.flushAndClose();
+}
+
+void CgWriters::writeVti(const CgFrame& frame) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  int dims[3] = {1, 1, 1};
+  double origin[3], spacing[3];
+  for (int a = 0; a < 3; ++a) {  // an averaged direction is one point at the centre of its range
+    origin[a] = 0.5 * (settings_.bounds.min[a] + settings_.bounds.max[a]);
+    spacing[a] = settings_.bounds.max[a] - settings_.bounds.min[a];
+  }
+  for (const CgAxis& a : grid_.axes()) {
+    dims[a.axis] = static_cast<int>(a.points);
+    origin[a.axis] = a.coordinate(0);
+    spacing[a.axis] = a.spacing();
+  }
+  image->SetDimensions(dims);
+  image->SetOrigin(origin);
+  image->SetSpacing(spacing);
+  const long points = grid_.points();
+  // VTK's points run x fastest, then y, then z; the grid's run the first resolved axis fastest: the same order.
+  for (const CgFieldValues& v : frame.fields) {
+    auto array = vtkSmartPointer<vtkDoubleArray>::New();
+    array->SetName(cgValueName(v).c_str());
+    array->SetNumberOfComponents(v.components);
+    array->SetNumberOfTuples(points);
+    for (long k = 0; k < points; ++k) array->SetTypedTuple(k, v.values.data() + k * v.components);
+    image->GetPointData()->AddArray(array);
+  }
+  const std::string name = numbered(settings_.file, frame.number, ".vti");
+  writeVtk<vtkXMLImageDataWriter>(folder_ / name, image);
+  pvd_->add(frame.time, name);
+}
+
+std::string CgWriters::csvHeader(const CgFrame& frame) const {
+  std::ostringstream out;
+  out << "frame,time";
+  if (!grid_.axes().empty()) out << ',' << kAxisNames[grid_.axes()[0].axis];
+  for (const CgFieldValues& v : frame.fields)
+    for (const auto& c : cgComponentNames(v, settings_.speciesNames))
+      out << ',' << cgValueName(v) << (c.empty() ? "" : "_" + c);
+  out << '\n';
+  return out.str();
+}
+
+void CgWriters::writeCsv(const CgFrame& frame) {
+  std::ostringstream out;
+  out.precision(17);
+  if (csvBytes_ == 0) out << csvHeader(frame);
+  for (long k = 0; k < grid_.points(); ++k) {
+    out << frame.number << ',' << frame.time;
+    if (!grid_.axes().empty()) out << ',' << grid_.axes()[0].coordinate(k);
+    for (const CgFieldValues& v : frame.fields)
+      for (int c = 0; c < v.components; ++c) out << ',' << v.values[static_cast<std::size_t>(k * v.components + c)];
+    out << '\n';
+  }
+  const auto path = folder_ / (settings_.file + ".csv");
+  std::ofstream file(path, std::ios::app | std::ios::binary);
+  const std::string text = out.str();
+  file << text;
+  file.flush();
+  if (!file) throw RunError("cannot write '" + path.string() + "' (disk full or no permission?)");
+  csvBytes_ += text.size();
+}
+
+void CgWriters::saveState(BinaryWriter& out) const {
+  out.put<std::uint64_t>(frames_);
+  out.put<std::uint64_t>(csvBytes_);
+  if (pvd_) pvd_->saveState(out);
+}
+
+void CgWriters::resume(const std::filesystem::path& folder, BinaryReader& in) {
+  folder_ = folder;
+  frames_ = in.get<std::uint64_t>();
+  csvBytes_ = in.get<std::uint64_t>();
+  if (settings_.vtk) {
+    pvd_.emplace(folder_ / (settings_.file + ".pvd"));
+    pvd_->restore(PvdSeries::readState(in));
+  }
+  if (settings_.hdf5) {  // frames written after the checkpoint go
+    const auto path = folder_ / (settings_.file + ".h5");
+    if (!std::filesystem::exists(path)) throw RunError("cannot continue '" + path.string() + "': it is missing");
+    Hdf5File f = Hdf5File::openForAppend(path);
+    const H5Handle frames = f.openGroup(f.root(), "frames");
+    for (const auto& name : f.children(frames.get()))
+      if (name.find_first_not_of("0123456789") == std::string::npos && std::stoull(name) >= frames_)
+        f.remove(frames.get(), name);
+    f.flushAndClose();
+  }
+  if (settings_.csv) {
+    const auto path = folder_ / (settings_.file + ".csv");
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec || size < csvBytes_) throw RunError("cannot continue '" + path.string() + "': it is missing or shorter "
+                                               "than at the checkpoint");
+    std::filesystem::resize_file(path, csvBytes_);
+  }
+}
+
+}  // namespace dpm
