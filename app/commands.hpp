@@ -11,6 +11,14 @@ class CaseError;
 
 namespace dpm::app {
 
+struct CgArguments {
+  std::string casePath;
+  std::string fromFolder;    // the run whose snapshots are coarse-grained
+  std::string snapshots;     // its hdf5 file (default: the case's first hdf5 output in fromFolder)
+  std::string outputFolder;  // default: <fromFolder>/cg_from_snapshots
+  bool overwrite = false;
+};
+
 // Exit codes, documented in the README.
 inline constexpr int kOk = 0;
 inline constexpr int kRunFailed = 1;
@@ -38,6 +46,8 @@ struct RunArguments {
 int reportCaseError(const CaseError& e);
 
 int runCommand(const RunArguments& args);
+// Runs the case's cg stages on an earlier run's hdf5 snapshots.
+int cgCommand(const CgArguments& args);
 // Continues the run in `folder` from its newest readable checkpoint, with the case stored in it.
 int resumeCommand(const std::string& folder, const SessionOptions& session);
 // Prints what a checkpoint holds (JSON), including a digest of the simulation state.

@@ -61,6 +61,16 @@ int dispatch(int argc, char** argv) {
   resumeCmd->add_option("--progress-every", resume.progressLogSeconds, progressEveryHelp)->check(CLI::NonNegativeNumber);
   resumeCmd->add_option("--max-memory", maxMemory, maxMemoryHelp);
 
+  CgArguments cg;
+  auto* cgCmd = cli.add_subcommand("cg", "run a case's coarse-graining stages on an earlier run's hdf5 snapshots");
+  cgCmd->add_option("case", cg.casePath, "case file with the cg stages (e.g. the run's case.yaml)")->required();
+  cgCmd->add_option("--from", cg.fromFolder, "the run folder whose snapshots are coarse-grained")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cgCmd->add_option("--snapshots", cg.snapshots, "its hdf5 file (default: the case's first hdf5 output there)");
+  cgCmd->add_option("-o,--output", cg.outputFolder, "where the stages' files go (default: FROM/cg_from_snapshots)");
+  cgCmd->add_flag("--overwrite", cg.overwrite, "replace an existing output folder");
+
   std::string inspectFile;
   auto* inspectCmd = cli.add_subcommand("inspect", "print what a checkpoint holds, as JSON");
   inspectCmd->add_option("checkpoint", inspectFile, "checkpoint file (.dpmckpt)")->required();
@@ -106,6 +116,7 @@ int dispatch(int argc, char** argv) {
   resume.limits = limits;
   if (*runCmd) return runCommand(run);
   if (*resumeCmd) return resumeCommand(resumeFolder, resume);
+  if (*cgCmd) return cgCommand(cg);
   if (*inspectCmd) return inspectCommand(inspectFile);
   if (*checkCmd) return checkCommand(checkCases, checkOverrides, limits);
   if (*schemaCmd) return schemaCommand();

@@ -12,6 +12,7 @@
 #include "case/load_case.hpp"
 #include "commands.hpp"
 #include "core/diagnostics.hpp"
+#include "cg/cg_from_snapshots.hpp"
 #include "engine/build_run.hpp"
 #include "engine/checkpoint.hpp"
 #include "engine/run_loop.hpp"
@@ -226,6 +227,52 @@ int runCommand(const RunArguments& args) {
     options.source.overrides = args.overrides;
     recordCase(folder, loaded, options.source, plan);
     return execute(plan, folder, options, "running");
+  });
+}
+
+int cgCommand(const CgArguments& args) {
+  return guarded([&] {
+    const LoadedCase loaded = loadCase(args.casePath, {});
+    RunPlan plan = buildRun(loaded);
+    const fs::path from(args.fromFolder);
+    fs::path snapshots = args.snapshots.empty() ? fs::path() : fs::path(args.snapshots);
+    if (snapshots.empty()) {
+      for (const auto& o : loaded.params.list("outputs"))
+        if (o.type == "hdf5") {
+          snapshots = from / o.string("file");
+          break;
+        }
+      if (snapshots.empty()) {
+        fmt::print(stderr, "error: the case has no hdf5 output, so its snapshots' file is unknown: name it with --snapshots\n");
+        return kUsage;
+      }
+    }
+    if (!fs::exists(snapshots)) {
+      fmt::print(stderr, "error: there is no snapshot file '{}' (the case's hdf5 output in the run folder '{}')\n",
+                 snapshots.string(), from.string());
+      return kUsage;
+    }
+    const fs::path folder = args.outputFolder.empty() ? from / "cg_from_snapshots" : fs::path(args.outputFolder);
+    const fs::path fromAbsolute = fs::weakly_canonical(from), folderAbsolute = fs::weakly_canonical(folder);
+    if (fromAbsolute.string().starts_with(folderAbsolute.string())) {
+      fmt::print(stderr, "error: the output folder '{}' would hold the run folder '{}'; choose a folder inside it or "
+                         "elsewhere\n", folder.string(), from.string());
+      return kUsage;
+    }
+    if (fs::exists(folder) && !fs::is_empty(folder)) {
+      if (!args.overwrite) {
+        fmt::print(stderr, "error: the output folder '{}' exists and is not empty; use --overwrite to replace it or "
+                           "--output to choose another\n", folder.string());
+        return kUsage;
+      }
+      fs::remove_all(folder);
+    }
+    fs::create_directories(folder);
+    const CgFromSnapshotsReport report = runCgOnSnapshots(plan, snapshots, folder);
+    fmt::print("coarse-grained {} snapshots of {} ({} stage{})\noutputs in {}:\n", report.snapshots,
+               snapshots.string(), report.stages, report.stages == 1 ? "" : "s", fs::absolute(folder).string());
+    for (const auto& f : report.files) fmt::print("  {}\n", f.filename().string());
+    return kOk;
   });
 }
 

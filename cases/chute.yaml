@@ -82,3 +82,15 @@ outputs:
 
 stages:
   - type: final_state
+  # Depth profiles of the flow (docs/coarse-graining.md): averaged over the periodic x and y and over the samples
+  # of the last 0.1 s, every 5 ms; Lucy kernel one mean diameter wide. chute_output/profile.csv and profile.h5.
+  - type: cg
+    file: profile
+    average: xy
+    points: [60]
+    max: [0.032, 0.016, 0.03]
+    kernel: lucy
+    width_in_diameters: 1
+    start: 0.2 s
+    interval: 0.005 s
+    fields: [volume_fraction, density, velocity, stress, stress_ratio, shear_rate, interaction_force]

@@ -158,6 +158,12 @@ add_test(NAME start_from_run
          COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_start_from.py $<TARGET_FILE:dpmapp>)
 set_tests_properties(start_from_run PROPERTIES LABELS "cli" TIMEOUT 300)
 
+# The coarse-graining stage end to end: mass and virial identities against particles.h5 (h5py), in-line against
+# `dpmapp cg --from`, a stopped-and-resumed run against one that ran through, contact fields without contacts.
+add_test(NAME cg_stage
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cg_stage.py $<TARGET_FILE:dpmapp>)
+set_tests_properties(cg_stage PROPERTIES LABELS "cli" TIMEOUT 300)
+
 # Every test above runs with TMPDIR=<build>/test-tmp, after test_tmp_reset and before test_tmp_clean: ctest
 # adds both to any selection of tests and starts the cleanup only once all of them are done, also under -j.
 get_property(dpm_script_tests DIRECTORY PROPERTY TESTS)

@@ -62,7 +62,7 @@ CgAccumulator::CgAccumulator(CgSettings settings)
 }
 
 bool CgAccumulator::wants(double t) const {
-  const double tolerance = 1e-9 * std::max(1.0, settings_.end);
+  const double tolerance = 1e-9 * std::max(1.0, std::max(settings_.start, std::isfinite(settings_.end) ? settings_.end : 0.0));
   return t >= settings_.start - tolerance && t <= settings_.end + tolerance;
 }
 

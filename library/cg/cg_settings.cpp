@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cg/cg_fields.hpp"
 #include "core/diagnostics.hpp"
@@ -161,8 +162,11 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
 
   s.mode = p.string("mode") == "instantaneous" ? CgTimeMode::Instantaneous : CgTimeMode::Average;
   s.start = p.real("start");
-  s.end = p.has("end") ? p.real("end") : context.endTime;
-  if (s.end < s.start) errors.error(p.whereOf("end"), "'end' is before 'start'");
+  // Without 'end', to the run's last state (which the last step may put a fraction of a step past end_time).
+  s.end = p.has("end") ? p.real("end") : std::numeric_limits<double>::infinity();
+  if (std::min(s.end, context.endTime) < s.start)
+    errors.error(p.whereOf(p.has("end") ? "end" : "start"), p.has("end") ? "'end' is before 'start'"
+                                                                           : "'start' is after the end time");
   if (p.has("window")) {
     if (s.mode != CgTimeMode::Average)
       errors.error(p.whereOf("window"), "'window' is for mode: average (mode: instantaneous writes every sample)");

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- An unknown stage type in the stages list: 'final_states' for 'final_state'. -->
-<!-- expect: unknown_stage_type.xml:19:17: error: unknown stage type 'final_states'; did you mean 'final_state'? (valid stage types: 'final_state') -->
+<!-- expect: unknown_stage_type.xml:19:17: error: unknown stage type 'final_states'; did you mean 'final_state'? (valid stage types: 'cg', 'final_state') -->
 <case>
   <simulation end_time="0.01 s">
     <domain min="0 0 0" max="0.01 0.01 0.01"/>

@@ -1,5 +1,5 @@
 # An unknown stage type in the stages list: 'final_states' for 'final_state'.
-# expect: unknown_stage_type.yaml:18:11: error: unknown stage type 'final_states'; did you mean 'final_state'? (valid stage types: 'final_state')
+# expect: unknown_stage_type.yaml:18:11: error: unknown stage type 'final_states'; did you mean 'final_state'? (valid stage types: 'cg', 'final_state')
 simulation:
   end_time: 0.01 s
   domain: {min: [0, 0, 0], max: [0.01, 0.01, 0.01]}

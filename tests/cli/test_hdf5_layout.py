@@ -91,6 +91,7 @@ CONTACT_DATASETS = {
     "normal_force": ("N", np.float64, 3),
     "tangential_force": ("N", np.float64, 3),
     "overlap": ("m", np.float64, None),
+    "start_offset": ("m", np.float64, None),
 }
 WALLS = 5
 WALL_DATASETS = {name: (unit, np.float64, 3) for name, unit in (

@@ -88,7 +88,7 @@ PARTICLE_UNITS = {"id": "1", "species": "1", "radius": "m", "mass": "kg", "momen
 WALL_UNITS = {"reference": "m", "velocity": "m/s", "angular_velocity": "rad/s", "body_x": "1", "body_y": "1",
               "body_z": "1", "force": "N", "torque": "N m"}
 CONTACT_UNITS = {"first": "1", "second": "1", "wall": "1", "point": "m", "normal": "1", "normal_force": "N",
-                 "tangential_force": "N", "overlap": "m"}
+                 "tangential_force": "N", "overlap": "m", "start_offset": "m"}
 # docs/output-layout.md, "CSV": energy_series columns.
 ENERGY_UNITS = {"step": "1", "time": "s", "translational_energy": "J", "rotational_energy": "J", "contacts": "1",
                 "particles": "1", "candidate_pairs": "1"}

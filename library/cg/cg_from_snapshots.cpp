@@ -1,0 +1,38 @@
+#include "cg/cg_from_snapshots.hpp"
+
+#include "cg/cg_snapshot_reader.hpp"
+#include "cg/cg_stage.hpp"
+#include "core/diagnostics.hpp"
+#include "core/text.hpp"
+
+namespace dpm {
+
+CgFromSnapshotsReport runCgOnSnapshots(RunPlan& plan, const std::filesystem::path& snapshotFile,
+                                       const std::filesystem::path& folder) {
+  const CgSnapshotReader reader(snapshotFile);
+  CgFromSnapshotsReport report;
+  report.snapshots = reader.times().size();
+  for (auto& stage : plan.stages) {
+    auto* cg = dynamic_cast<CgStage*>(stage.get());
+    if (!cg) continue;
+    ++report.stages;
+    CgAccumulator& acc = cg->accumulator();
+    cg->writers().open(folder);
+    for (std::uint64_t k = 0; k < reader.times().size(); ++k) {
+      if (!acc.wants(reader.times()[k])) continue;
+      if (acc.needsContacts() && !reader.hasContacts(k))
+        throw RunError(acc.settings().fieldsWhere.str() + ": these fields need the contacts, and snapshot " +
+                       std::to_string(k) + " of '" + snapshotFile.string() + "' has none (its run's hdf5 output had "
+                       "contacts: false); drop the contact fields (stress, contact_stress, interaction_force, fabric, "
+                       "pressure, ...) or rerun with contacts");
+      cg->writeFrames(acc.add(reader.read(k, acc.needsContacts())));
+    }
+    cg->writeFrames(acc.finish());
+    for (auto& f : cg->writers().files()) report.files.push_back(f);
+  }
+  if (report.stages == 0)
+    throw RunError("the case has no stage of type 'cg': nothing to coarse-grain (add one under 'stages')");
+  return report;
+}
+
+}  // namespace dpm

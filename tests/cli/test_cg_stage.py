@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""The coarse-graining stage end to end (issue 14; docs/coarse-graining.md), read back with h5py.
+
+A layer of beads settles on a floor in a box periodic in x and y; the case has an hdf5 output and three cg stages
+sampled on the same schedule. Checked against values computed here from particles.h5 (never against another
+dpmapp field): the depth profile's density integrates to the total mass; averaged over the whole box the density is
+M/V and the contact stress is the virial sum l f / V of the snapshot's contacts; `dpmapp cg --from` on the run's
+snapshots gives the same files as the in-line stages, byte for byte; a run stopped and resumed gives the same
+files as one that ran through; a field that needs contacts on snapshots without them is a clear error.
+Usage: test_cg_stage.py <path to dpmapp>
+"""
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import h5py
+import numpy as np
+
+DPMAPP = pathlib.Path(sys.argv[1]).resolve()
+
+CASE = """simulation:
+  name: layer
+  end_time: 0.04 s
+  domain: {{min: [0, 0, -0.004], max: [0.012, 0.012, 0.02]}}
+  gravity: [0, 0, -9.81]
+  seed: 3
+species:
+  - {{name: glass, density: 2500}}
+contact_laws:
+  - normal: {{type: linear_spring_dashpot, restitution: 0.5, contact_duration: 2e-4 s}}
+walls:
+  - {{type: plane, species: glass, point: [0, 0, 0], normal: [0, 0, 1]}}
+boundaries:
+  - {{type: periodic, axis: x}}
+  - {{type: periodic, axis: y}}
+particles:
+  - {{type: lattice, species: glass, radius: {{type: uniform, min: 0.45 mm, max: 0.55 mm}}, spacing: 1.2 mm,
+     region: {{min: [0, 0, 0.0006], max: [0.012, 0.012, 0.006]}}, random_velocity: 0.05 m/s}}
+outputs:
+  - {{type: hdf5, interval: 0.005 s, contacts: {contacts}}}
+checkpoint: {{every_steps: 150}}
+stages:
+  - {{type: cg, file: profile, average: xy, points: [192], kernel: lucy, width: 1 mm, mode: instantaneous,
+     interval: 0.005 s, fields: [density, velocity, stress, interaction_force]}}
+  - {{type: cg, file: box, average: xyz, mode: instantaneous, interval: 0.005 s, fields: [density, contact_stress]}}
+  - {{type: cg, file: mean, average: xy, points: [24], width_in_diameters: 1, start: 0.02 s, interval: 0.005 s,
+     fields: [volume_fraction, stress, shear_rate]}}
+"""
+
+BOX_VOLUME = 0.012 * 0.012 * 0.024
+
+
+def run(args, cwd, expect=0):
+    p = subprocess.run([str(DPMAPP), *args], cwd=cwd, capture_output=True, text=True)
+    if p.returncode != expect:
+        raise AssertionError(f"dpmapp {' '.join(args)}: exit {p.returncode}, expected {expect}\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def frames(path):
+    with h5py.File(path, "r") as f:
+        return {name: {k: g[k][()] for k in g} for name, g in f["frames"].items()}
+
+
+class CgStage(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dir = pathlib.Path(cls.tmp.name)
+        (cls.dir / "layer.yaml").write_text(CASE.format(contacts="true"))
+        run(["run", "layer.yaml", "-o", "whole"], cls.dir)
+        cls.whole = cls.dir / "whole"
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def snapshots(self):
+        with h5py.File(self.whole / "particles.h5", "r") as f:
+            out = []
+            for k in range(len(f["time"])):
+                s = f["snapshots"][f"{k:06d}"]
+                out.append({n: s[n][()] for n in ("id", "mass", "radius", "position")} |
+                           {"c_" + n: s["contacts"][n][()] for n in s["contacts"]})
+            return out
+
+    def test_depth_profile_integrates_to_the_mass(self):
+        # The grid covers the whole height and the kernel reaches no face (the floor at z = 0 is 4 mm above the
+        # grid's bottom), so the integral is exactly M but for the midpoint rule on the grid: Lucy's kernel is C2 at
+        # its cut-off (its third derivative jumps), which leaves a quadrature error per particle that depends on
+        # where it sits between points; with spacing width/8 (0.125 mm) measured up to 1.4e-5. Tolerance 5e-5: a
+        # kernel normalised in the wrong dimension or a lost particle is off by far more.
+        with h5py.File(self.whole / "profile.h5", "r") as f:
+            z = f["grid"]["z"][()]
+            dz = z[1] - z[0]
+            for k, snap in enumerate(self.snapshots()):
+                rho = f["frames"][f"{k:06d}"]["density"][()]
+                total = rho.sum() * dz * 0.012 * 0.012
+                self.assertAlmostEqual(total / snap["mass"].sum(), 1.0, delta=5e-5)
+
+    def test_whole_box_density_and_virial(self):
+        # Averaged over the box the kernel is 1/V: density M/V and contact stress sum l f / V exactly (round-off).
+        with h5py.File(self.whole / "box.h5", "r") as f:
+            for k, snap in enumerate(self.snapshots()):
+                g = f["frames"][f"{k:06d}"]
+                self.assertAlmostEqual(g["density"][()][0] / (snap["mass"].sum() / BOX_VOLUME), 1.0, delta=1e-12)
+                index = {i: n for n, i in enumerate(snap["id"])}
+                virial = np.zeros((3, 3))
+                for j in range(len(snap["c_first"])):
+                    a = index[snap["c_first"][j]]
+                    force = snap["c_normal_force"][j] + snap["c_tangential_force"][j]
+                    if snap["c_wall"][j] >= 0:
+                        branch = snap["position"][a] - snap["c_point"][j]
+                    else:
+                        b = index[snap["c_second"][j]]
+                        distance = snap["radius"][a] + snap["radius"][b] - snap["c_overlap"][j]
+                        branch = -distance * snap["c_normal"][j]
+                    virial += np.outer(branch, force)
+                virial /= BOX_VOLUME
+                stress = g["contact_stress"][()].reshape(3, 3)
+                scale = max(np.abs(virial).max(), 1e-30)
+                self.assertLess(np.abs(stress - virial).max() / scale, 1e-10, f"snapshot {k}")
+                if k == len(self.snapshots()) - 1:  # settled: the floor carries the weight (positive pressure)
+                    self.assertGreater(stress[2, 2], 0)
+
+    def test_from_snapshots_equals_in_line(self):
+        run(["cg", "layer.yaml", "--from", "whole"], self.dir)
+        post = self.whole / "cg_from_snapshots"
+        for name in ("profile.csv", "box.csv", "mean.csv"):
+            self.assertEqual((self.whole / name).read_bytes(), (post / name).read_bytes(), name)
+        for name in ("profile.h5", "box.h5", "mean.h5"):
+            a, b = frames(self.whole / name), frames(post / name)
+            self.assertEqual(a.keys(), b.keys())
+            for frame in a:
+                for field in a[frame]:
+                    np.testing.assert_array_equal(a[frame][field], b[frame][field])
+        # A second time without --overwrite: refused, nothing replaced.
+        p = run(["cg", "layer.yaml", "--from", "whole"], self.dir, expect=64)
+        self.assertIn("--overwrite", p.stderr)
+
+    def test_stopped_and_resumed_run_gives_the_same_fields(self):
+        run(["run", "layer.yaml", "-o", "stopped", "--steps", "300"], self.dir)
+        run(["resume", "stopped"], self.dir)
+        for name in ("profile.csv", "box.csv", "mean.csv"):
+            self.assertEqual((self.whole / name).read_bytes(), (self.dir / "stopped" / name).read_bytes(), name)
+        a, b = frames(self.whole / "mean.h5"), frames(self.dir / "stopped" / "mean.h5")
+        self.assertEqual(len(a), 1)
+        for field in a["000000"]:
+            np.testing.assert_array_equal(a["000000"][field], b["000000"][field])
+
+    def test_contact_fields_need_contacts_in_the_snapshots(self):
+        (self.dir / "bare.yaml").write_text(CASE.format(contacts="false"))
+        run(["run", "bare.yaml", "-o", "bare", "--set", "simulation.end_time=0.025s"], self.dir)
+        p = run(["cg", "bare.yaml", "--from", "bare"], self.dir, expect=1)
+        self.assertRegex(p.stderr, r"bare\.yaml:\d+:\d+: these fields need the contacts, and snapshot 0 of")
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1])
