@@ -51,7 +51,10 @@ CgKernel::CgKernel(CgKernelType type, double width, double cutoff, int dims)
     : type_(type), width_(width), cutoff_(type == CgKernelType::Gaussian ? cutoff : width), dims_(dims) {
   if (dims_ == 0) return;
   switch (type_) {
-    case CgKernelType::Gaussian: norm_ = 1 / truncatedGaussianMass(width_, cutoff_, dims_); break;
+    case CgKernelType::Gaussian:
+      edge_ = std::exp(-cutoff_ * cutoff_ / (2 * width_ * width_));
+      norm_ = 1 / (truncatedGaussianMass(width_, cutoff_, dims_) - edge_ * ballVolume(cutoff_, dims_));
+      break;
     case CgKernelType::Lucy: norm_ = lucyNorm(cutoff_, dims_); break;
     case CgKernelType::Heaviside: norm_ = 1 / ballVolume(cutoff_, dims_); break;
   }
@@ -59,7 +62,7 @@ CgKernel::CgKernel(CgKernelType type, double width, double cutoff, int dims)
 
 double CgKernel::radial(double r) const {
   switch (type_) {
-    case CgKernelType::Gaussian: return norm_ * std::exp(-r * r / (2 * width_ * width_));
+    case CgKernelType::Gaussian: return norm_ * (std::exp(-r * r / (2 * width_ * width_)) - edge_);
     case CgKernelType::Lucy: {
       const double u = r / cutoff_, m = 1 - u;
       return norm_ * (1 + 3 * u) * m * m * m;
@@ -72,7 +75,7 @@ double CgKernel::radial(double r) const {
 double CgKernel::value(double r2) const {
   if (dims_ == 0) return 1;
   if (r2 >= cutoff_ * cutoff_) return 0;
-  if (type_ == CgKernelType::Gaussian) return norm_ * std::exp(-r2 / (2 * width_ * width_));
+  if (type_ == CgKernelType::Gaussian) return norm_ * (std::exp(-r2 / (2 * width_ * width_)) - edge_);
   return radial(std::sqrt(r2));
 }
 
@@ -105,13 +108,15 @@ double CgKernel::lineIntegral(const double* p, const double* b) const {
     case CgKernelType::Heaviside: return norm_ * (hi - lo);
     case CgKernelType::Gaussian: {
       const double L = std::sqrt(bb), k = L / (std::sqrt(2.0) * width_);
-      return norm_ * std::exp(-d2 / (2 * width_ * width_)) * std::sqrt(kPi) / (2 * k) *
-             (std::erf(k * (hi - s0)) - std::erf(k * (lo - s0)));
+      return norm_ * (std::exp(-d2 / (2 * width_ * width_)) * std::sqrt(kPi) / (2 * k) *
+                          (std::erf(k * (hi - s0)) - std::erf(k * (lo - s0))) -
+                      edge_ * (hi - lo));
     }
     case CgKernelType::Lucy: break;
   }
   // Lucy: Gauss-Legendre on each side of the closest approach, where |p + s b| has its kink when d2 = 0 (on
-  // each side the integrand is then a polynomial of degree 4 in s, integrated exactly).
+  // each side the integrand is then a polynomial of degree 4 in s, integrated exactly). Off the point the
+  // (d2 + t^2)^(3/2) term is not a polynomial: the error is at most ~2.3e-6 phi(0) (tests/unit/test_cg.cpp).
   double sum = 0;
   auto piece = [&](double a, double z) {
     if (z <= a) return;

@@ -2,7 +2,9 @@
 // Coarse-graining kernels phi(r) of the distance r in the resolved directions (D = 0..3 of them), each
 // normalised to one over its support in D dimensions, truncation included: a field averaged over the other
 // directions is the D-dimensional kernel divided by the averaged extent (cg_grid.hpp), which is exact.
-//   gaussian  : exp(-r^2 / 2w^2) cut at r = c (default c = 3w), normalised over the ball r < c
+//   gaussian  : exp(-r^2 / 2w^2) - exp(-c^2 / 2w^2) for r < c (default c = 3w): shifted so that it is continuous
+//               at the cut-off, so that its gradient is the field's true derivative (a jump at c would leave a
+//               surface term out of every gradient: 8% too small in 3-D at c = 3w)
 //   lucy      : (1 + 3u)(1 - u)^3, u = r/c, c = the width (Lucy 1977; smooth, C^2 at the cut-off)
 //   heaviside : constant on the ball r < c, c = the width (no gradient: the gradient fields refuse it)
 namespace dpm {
@@ -35,6 +37,7 @@ class CgKernel {
   double width_, cutoff_;
   int dims_;
   double norm_ = 1;  // the prefactor that makes the integral one
+  double edge_ = 0;  // the Gaussian's value at the cut-off, subtracted
 };
 
 }  // namespace dpm
