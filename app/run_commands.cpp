@@ -235,7 +235,7 @@ int cgCommand(const CgArguments& args) {
     const LoadedCase loaded = loadCase(args.casePath, {});
     RunPlan plan = buildRun(loaded);
     const fs::path from(args.fromFolder);
-    fs::path snapshots = args.snapshots.empty() ? fs::path() : fs::path(args.snapshots);
+    fs::path snapshots(args.snapshots);
     if (snapshots.empty()) {
       for (const auto& o : loaded.params.list("outputs"))
         if (o.type == "hdf5") {
@@ -253,8 +253,9 @@ int cgCommand(const CgArguments& args) {
       return kUsage;
     }
     const fs::path folder = args.outputFolder.empty() ? from / "cg_from_snapshots" : fs::path(args.outputFolder);
-    const fs::path fromAbsolute = fs::weakly_canonical(from), folderAbsolute = fs::weakly_canonical(folder);
-    if (fromAbsolute.string().starts_with(folderAbsolute.string())) {
+    // Replacing the output folder must never remove the run: refuse a folder that is the run's or holds it.
+    const fs::path relative = fs::weakly_canonical(from).lexically_relative(fs::weakly_canonical(folder));
+    if (!relative.empty() && *relative.begin() != "..") {
       fmt::print(stderr, "error: the output folder '{}' would hold the run folder '{}'; choose a folder inside it or "
                          "elsewhere\n", folder.string(), from.string());
       return kUsage;

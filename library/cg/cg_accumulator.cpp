@@ -5,23 +5,24 @@
 
 #include "core/diagnostics.hpp"
 #include "core/text.hpp"
+#include "engine/resource_guard.hpp"
 #include "io/binary_stream.hpp"
+#include "io/snapshot_schedule.hpp"
 
 namespace dpm {
 namespace {
 
-// Sums are kept in memory per group; above this the case is refused before anything is allocated.
-constexpr double kMaxSumBytes = 4e9;
+// The budget when the machine's memory is unknown.
+constexpr double kFallbackBudgetBytes = 4e9;
 
 CgGrid gridOf(const CgSettings& s) {
   std::vector<CgAxis> axes;
   for (std::size_t k = 0; k < s.resolved.size(); ++k) {
     const int a = s.resolved[k];
-    axes.push_back({a, s.bounds.min[a], s.bounds.max[a], s.points[k], s.periodic[static_cast<std::size_t>(a)] != 0,
-                    s.period[a]});
+    axes.push_back({a, s.bounds.min[a], s.bounds.max[a], s.points[k], s.periodic[static_cast<std::size_t>(a)],
+                    s.domain.size()[a]});
   }
-  const std::array<bool, 3> periodic = {s.periodic[0] != 0, s.periodic[1] != 0, s.periodic[2] != 0};
-  return CgGrid(std::move(axes), s.bounds.min, s.bounds.max, periodic, s.periodStart, s.period);
+  return CgGrid(std::move(axes), s.bounds.min, s.bounds.max, s.periodic, s.domain.min, s.domain.size());
 }
 
 std::vector<CgSum> sumsOf(const std::vector<const CgFieldInfo*>& fields) {
@@ -51,13 +52,16 @@ CgAccumulator::CgAccumulator(CgSettings settings)
         g.hasSpecies[k] = 1;
         groups_.push_back(std::move(g));
       }
-  const double bytes = 8.0 * static_cast<double>(grid_.points()) * layout_.stride() * static_cast<double>(groups_.size());
-  if (bytes > kMaxSumBytes)
-    throw CaseError(settings_.where, "this coarse-graining would keep " + formatNumber(bytes / 1e9) +
-                                         " GB of sums (" + std::to_string(grid_.points()) + " points x " +
-                                         std::to_string(layout_.stride()) + " values x " +
-                                         std::to_string(groups_.size()) + " groups); at most " +
-                                         formatNumber(kMaxSumBytes / 1e9) + " GB: use fewer points or fields");
+  // Before anything is allocated: the sums and one frame's fields, per group, against the build's budget.
+  int values = layout_.stride();
+  for (const CgFieldInfo* f : fields_) values += f->components < 0 ? static_cast<int>(settings_.speciesNames.size()) : f->components;
+  const double bytes = 8.0 * static_cast<double>(grid_.points()) * values * static_cast<double>(groups_.size());
+  const double budget = settings_.memoryBudgetBytes > 0 ? settings_.memoryBudgetBytes : kFallbackBudgetBytes;
+  if (bytes > budget)
+    throw CaseError(settings_.where, "this coarse-graining would need " + formatBytes(bytes) + " (" +
+                                         std::to_string(grid_.points()) + " points x " + std::to_string(values) +
+                                         " values x " + std::to_string(groups_.size()) + " groups), more than " +
+                                         formatBytes(budget) + " (--max-memory, or the machine's): use fewer points or fields");
   sums_.assign(groups_.size(), std::vector<double>(static_cast<std::size_t>(grid_.points() * layout_.stride()), 0.0));
 }
 
@@ -97,7 +101,7 @@ std::vector<CgFrame> CgAccumulator::add(const CgSnapshot& snapshot) {
     if (samples_ > 0 && window != window_) done.push_back(closeFrame());
     window_ = window;
   }
-  for (std::size_t g = 0; g < groups_.size(); ++g) accumulateCg(snapshot, groups_[g], grid_, *kernel_, layout_, 1.0, sums_[g]);
+  for (std::size_t g = 0; g < groups_.size(); ++g) accumulateCg(snapshot, groups_[g], grid_, *kernel_, layout_, sums_[g]);
   if (samples_ == 0) firstTime_ = snapshot.time;
   lastTime_ = snapshot.time;
   timeSum_ += snapshot.time;
@@ -150,14 +154,13 @@ void CgAccumulator::saveState(BinaryWriter& out) const {
 void CgAccumulator::restoreState(BinaryReader& in) {
   const bool hasKernel = in.get<std::uint8_t>() != 0;
   const double width = in.get<double>();
-  samples_ = in.get<std::uint64_t>();
-  framesDone_ = in.get<std::uint64_t>();
+  samples_ = in.getCount(kMaxSnapshots, "coarse-graining samples");
+  framesDone_ = in.getCount(kMaxSnapshots, "coarse-graining frames");
   window_ = in.get<std::int64_t>();
   timeSum_ = in.get<double>();
   firstTime_ = in.get<double>();
   lastTime_ = in.get<double>();
   if (hasKernel && !(std::isfinite(width) && width > 0)) in.fail("the kernel width is not a length");
-  if (framesDone_ > 10'000'000 || samples_ > 1'000'000'000) in.fail("the frame or sample count is implausible");
   kernel_.reset();
   if (hasKernel)
     kernel_.emplace(settings_.kernel, width,

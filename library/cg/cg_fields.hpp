@@ -22,18 +22,6 @@ namespace dpm {
 enum class CgSum { Number, Mass, Volume, Momentum, MomentumFlux, ContactStress, BoundaryForce, MassGradient,
                    MomentumGradient, Fabric, DiameterMoments, SpeciesVolume, Count };
 
-struct CgFieldInfo {
-  std::string name;
-  int components;      // 1, 3 (x, y, z), 9 (xx, xy, xz, yx, ...) or -1: one per species
-  std::string unit;
-  std::string description;
-  std::vector<CgSum> sums;  // what it is computed from
-  bool needsContacts;
-  bool needsGradient;
-};
-const std::vector<CgFieldInfo>& cgFieldCatalog();
-const CgFieldInfo* findCgField(const std::string& name);
-
 // Where each sum lives in a point's block of doubles.
 class CgLayout {
  public:
@@ -48,15 +36,35 @@ class CgLayout {
   int stride_ = 0;
 };
 
+// The sums at one grid point.
+struct CgPointSums {
+  const double* sums;
+  const CgLayout& layout;
+  double at(CgSum sum, int k = 0) const { return sums[layout.offset(sum) + k]; }
+};
+
+struct CgFieldInfo {
+  std::string name;
+  int components;      // 1, 3 (x, y, z), 9 (xx, xy, xz, yx, ...), 4 (diameter moments) or -1: one per species
+  std::string unit;
+  std::string description;
+  std::vector<CgSum> sums;  // what it is computed from
+  bool needsGradient;
+  // Its `components` values at a point from the sums there (averaged in time, divided by the averaged extent).
+  void (*derive)(const CgPointSums& p, double* out, int components);
+};
+const std::vector<CgFieldInfo>& cgFieldCatalog();
+const CgFieldInfo* findCgField(const std::string& name);
+
 // The particles a set of sums is taken over: free particles of the listed species (held ones are boundary).
 struct CgGroup {
   std::string name;              // "" for all the stage's species, else the species' name
   std::vector<char> hasSpecies;  // by species index
 };
 
-// Adds `weight` times one snapshot's sums at every grid point to `sums` (points x stride doubles).
+// Adds one snapshot's sums at every grid point to `sums` (points x stride doubles).
 void accumulateCg(const CgSnapshot& snapshot, const CgGroup& group, const CgGrid& grid, const CgKernel& kernel,
-                  const CgLayout& layout, double weight, std::vector<double>& sums);
+                  const CgLayout& layout, std::vector<double>& sums);
 
 // A derived field's values, points x components, from summed densities that are already averaged in time
 // and divided by the averaged extent.

@@ -4,12 +4,15 @@
 #include "cg/cg_stage.hpp"
 #include "core/diagnostics.hpp"
 #include "core/text.hpp"
+#include "engine/simulation.hpp"
 
 namespace dpm {
 
 CgFromSnapshotsReport runCgOnSnapshots(RunPlan& plan, const std::filesystem::path& snapshotFile,
                                        const std::filesystem::path& folder) {
-  const CgSnapshotReader reader(snapshotFile);
+  std::vector<std::string> species;
+  for (int k = 0; k < plan.simulation->species().size(); ++k) species.push_back(plan.simulation->species()[k].name);
+  const CgSnapshotReader reader(snapshotFile, species);
   CgFromSnapshotsReport report;
   report.snapshots = reader.times().size();
   for (auto& stage : plan.stages) {

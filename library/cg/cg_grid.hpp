@@ -42,11 +42,16 @@ class CgGrid {
   // Flat index -> per-axis indices; the first resolved axis runs fastest (VTK's order).
   std::array<long, 3> indices(long flat) const;
 
-  // f(flat, d) for every point within `reach` of x in the resolved directions, d[a] = point - x along the
-  // a-th resolved axis (x or one of its periodic images); f(0, nullptr) once with no resolved direction.
+  // f(flat, d, r2) for every point within `reach` of x in the resolved directions (of its bounding box), d[a] =
+  // point - x along the a-th resolved axis (x or one of its periodic images), r2 = |d|^2; f(0, d, 0) once with
+  // no resolved direction.
   template <class F>
   void forEachNear(const Vec3& x, double reach, F&& f) const {
-    forEachNearSpan(x, x, reach, f);
+    forEachNearSpan(x, x, reach, [&](long flat, const double* d) {
+      double r2 = 0;
+      for (int k = 0; k < dims(); ++k) r2 += d[k] * d[k];
+      f(flat, d, r2);
+    });
   }
   // The same for the points within `reach` of the segment from a to b (of its bounding box), with
   // d[a] = (start of the segment's image) - point: the p of CgKernel::lineIntegral.
@@ -67,15 +72,15 @@ class CgGrid {
   void collect(int k, double start, double end, double reach) const;
   template <class F>
   void forEachNearSpan(const Vec3& a, const Vec3& b, double reach, F&& f) const {
+    double d[3] = {0, 0, 0};
     if (axes_.empty()) {
-      f(0L, static_cast<const double*>(nullptr));
+      f(0L, static_cast<const double*>(d));
       return;
     }
     for (int k = 0; k < dims(); ++k) {
       const int ax = axes_[static_cast<std::size_t>(k)].axis;
       collect(k, a[ax], b[ax], reach);
     }
-    double d[3] = {0, 0, 0};
     const std::vector<Entry>& l0 = scratch_[0];
     const std::vector<Entry>& l1 = dims() > 1 ? scratch_[1] : single_;
     const std::vector<Entry>& l2 = dims() > 2 ? scratch_[2] : single_;

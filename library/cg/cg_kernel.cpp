@@ -39,11 +39,17 @@ double lucyNorm(double c, int dims) {
   }
 }
 
-// Six-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr double kNodes[6] = {-0.932469514203152, -0.661209386466265, -0.238619186083197,
-                              0.238619186083197,  0.661209386466265,  0.932469514203152};
-constexpr double kWeights[6] = {0.171324492379170, 0.360761573048139, 0.467913934572691,
-                                0.467913934572691, 0.360761573048139, 0.171324492379170};
+// An antiderivative in t of Lucy's (1 + 3u)(1 - u)^3 = 1 - 6u^2 + 8u^3 - 3u^4 along a line, u^2 = (d2 + t^2) / c^2
+// (t along the line, d2 its squared closest approach): the even powers are polynomials in t, and
+// int (d2 + t^2)^(3/2) dt = t (2t^2 + 5 d2) sqrt(t^2 + d2) / 8 + (3 d2^2 / 8) asinh(t / d).
+double lucyAlongLine(double t, double d2, double c) {
+  const double t2 = t * t, c2 = c * c;
+  const double square = d2 * t + t2 * t / 3;                                 // int (d2 + t^2)
+  const double fourth = d2 * d2 * t + 2 * d2 * t2 * t / 3 + t2 * t2 * t / 5;  // int (d2 + t^2)^2
+  double cube = t * (2 * t2 + 5 * d2) * std::sqrt(t2 + d2) / 8;              // int (d2 + t^2)^(3/2)
+  if (d2 > 0) cube += 3 * d2 * d2 / 8 * std::asinh(t / std::sqrt(d2));
+  return t - 6 * square / c2 + 8 * cube / (c2 * c) - 3 * fourth / (c2 * c2);
+}
 
 }  // namespace
 
@@ -60,23 +66,18 @@ CgKernel::CgKernel(CgKernelType type, double width, double cutoff, int dims)
   }
 }
 
-double CgKernel::radial(double r) const {
+double CgKernel::value(double r2) const {
+  if (dims_ == 0) return 1;
+  if (r2 >= cutoff_ * cutoff_) return 0;
   switch (type_) {
-    case CgKernelType::Gaussian: return norm_ * (std::exp(-r * r / (2 * width_ * width_)) - edge_);
+    case CgKernelType::Gaussian: return norm_ * (std::exp(-r2 / (2 * width_ * width_)) - edge_);
     case CgKernelType::Lucy: {
-      const double u = r / cutoff_, m = 1 - u;
+      const double u = std::sqrt(r2) / cutoff_, m = 1 - u;
       return norm_ * (1 + 3 * u) * m * m * m;
     }
     case CgKernelType::Heaviside: break;
   }
   return norm_;
-}
-
-double CgKernel::value(double r2) const {
-  if (dims_ == 0) return 1;
-  if (r2 >= cutoff_ * cutoff_) return 0;
-  if (type_ == CgKernelType::Gaussian) return norm_ * (std::exp(-r2 / (2 * width_ * width_)) - edge_);
-  return radial(std::sqrt(r2));
 }
 
 double CgKernel::gradientOverR(double r2) const {
@@ -114,22 +115,8 @@ double CgKernel::lineIntegral(const double* p, const double* b) const {
     }
     case CgKernelType::Lucy: break;
   }
-  // Lucy: Gauss-Legendre on each side of the closest approach, where |p + s b| has its kink when d2 = 0 (on
-  // each side the integrand is then a polynomial of degree 4 in s, integrated exactly). Off the point the
-  // (d2 + t^2)^(3/2) term is not a polynomial: the error is at most ~2.3e-6 phi(0) (tests/unit/test_cg.cpp).
-  double sum = 0;
-  auto piece = [&](double a, double z) {
-    if (z <= a) return;
-    const double mid = 0.5 * (a + z), half = 0.5 * (z - a);
-    for (int q = 0; q < 6; ++q) {
-      const double s = mid + half * kNodes[q];
-      sum += half * kWeights[q] * radial(std::sqrt(d2 + (s - s0) * (s - s0) * bb));
-    }
-  };
-  const double split = std::clamp(s0, lo, hi);
-  piece(lo, split);
-  piece(split, hi);
-  return sum;
+  const double L = std::sqrt(bb);  // t = (s - s0) L, ds = dt / L
+  return norm_ / L * (lucyAlongLine((hi - s0) * L, d2, cutoff_) - lucyAlongLine((lo - s0) * L, d2, cutoff_));
 }
 
 }  // namespace dpm

@@ -32,7 +32,6 @@ class CgKernel {
   double lineIntegral(const double* p, const double* b) const;
 
  private:
-  double radial(double r) const;  // phi(r) inside the support
   CgKernelType type_;
   double width_, cutoff_;
   int dims_;

@@ -105,24 +105,18 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
   s.bounds.min = p.has("min") ? p.vector("min") : context.domain.min;
   s.bounds.max = p.has("max") ? p.vector("max") : context.domain.max;
   for (int a = 0; a < 3; ++a) {
-    const char* key = "min";
     if (s.bounds.max[a] <= s.bounds.min[a])
       errors.error(p.whereOf("max"), "the grid's max must exceed its min along " + std::string(1, char('x' + a)));
     else if (s.bounds.min[a] < context.domain.min[a] - 1e-12 * context.domain.size()[a] ||
              s.bounds.max[a] > context.domain.max[a] + 1e-12 * context.domain.size()[a]) {
-      key = s.bounds.min[a] < context.domain.min[a] ? "min" : "max";
-      errors.error(p.whereOf(key), "the grid does not fit the domain along " + std::string(1, char('x' + a)) + ": [" +
+      errors.error(p.whereOf(s.bounds.min[a] < context.domain.min[a] ? "min" : "max"), "the grid does not fit the domain along " + std::string(1, char('x' + a)) + ": [" +
                                        formatNumber(s.bounds.min[a]) + ", " + formatNumber(s.bounds.max[a]) +
                                        "] m against the domain's [" + formatNumber(context.domain.min[a]) + ", " +
                                        formatNumber(context.domain.max[a]) + "] m");
     }
   }
-  s.periodic.assign(3, 0);
-  for (int a = 0; a < 3; ++a) {
-    s.periodic[static_cast<std::size_t>(a)] = context.topology.periodic[static_cast<std::size_t>(a)];
-    s.period[a] = context.domain.size()[a];
-    s.periodStart[a] = context.domain.min[a];
-  }
+  s.domain = context.domain;
+  s.periodic = context.topology.periodic;
   if (!s.resolved.empty() && !p.has("points"))
     errors.error(p.where, "'points' is missing: give the grid points along " + std::to_string(s.resolved.size()) +
                               " resolved direction(s) (average: " + average + ")");
@@ -132,16 +126,11 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
       errors.error(p.whereOf("points"), "'points' has " + std::to_string(counts.size()) + " counts, and average: " +
                                             average + " leaves " + std::to_string(s.resolved.size()) +
                                             " direction(s) resolved: give one count per resolved direction");
-    double total = 1;
-    for (double c : counts) {
+    for (double c : counts) {  // the memory the grid needs is checked with its fields (cg_accumulator.cpp)
       if (c < 1 || c != std::floor(c) || c > 1e6)
         errors.error(p.whereOf("points"), "grid point counts must be whole numbers from 1 to 1,000,000, got " + formatNumber(c));
-      total *= c;
       s.points.push_back(static_cast<long>(c));
     }
-    if (total > 5e7)
-      errors.error(p.whereOf("points"), "the grid has " + formatNumber(total) + " points: more than 50 million would "
-                                                                             "not fit in memory with its fields");
   }
 
   const auto& species = context.species;
@@ -182,6 +171,7 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
       errors.error(p.whereOf("formats"), "csv holds profiles: it needs at most one resolved direction, and average: " +
                                              average + " resolves " + std::to_string(s.resolved.size()));
   }
+  s.memoryBudgetBytes = context.memoryBudgetBytes;
   if (!errors.empty()) throw CaseError(errors);
   return s;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // A coarse-graining stage as the case declares it (type 'cg' under 'stages'; docs/coarse-graining.md).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,8 +26,8 @@ struct CgSettings {
   std::vector<int> resolved;    // axes 0..2 with grid points
   std::vector<long> points;     // per resolved axis
   Box bounds;                   // the grid's extent (resolved) and the averaged range (the rest)
-  std::vector<char> periodic;   // per axis 0..2
-  Vec3 period = Vec3::Zero(), periodStart = Vec3::Zero();  // the domain's lengths and lower corner
+  Box domain;                   // the simulation's (periods and where they start)
+  std::array<bool, 3> periodic{{false, false, false}};
   std::vector<char> hasSpecies;  // by species index
   std::vector<std::string> speciesNames;  // all of the case's, by index
   bool perSpecies = false;
@@ -35,6 +36,7 @@ struct CgSettings {
   double start = 0, end = 0;  // s: the samples taken
   double window = 0;          // s: one averaged frame per window (0: one frame over [start, end])
   bool hdf5 = true, vtk = false, csv = false;
+  double memoryBudgetBytes = 0;  // what its sums and a frame may take (BuildContext's; 0: unknown)
   SourceLocation where, fieldsWhere, widthWhere;
 };
 

@@ -20,9 +20,10 @@ void CgSnapshot::setContacts(const std::vector<std::uint64_t>& ids, const std::v
   for (const Record& r : records) {
     CgContact c;
     c.first = find(r.first);
-    if (c.first < 0) continue;  // not in this snapshot (a contact is always recorded with an owned first)
+    // A particle removed after the force computation (an event, a deletion) is not in the snapshot: its
+    // contacts of that computation go with it.
     c.second = r.wall < 0 ? find(r.second) : -1;
-    if (r.wall < 0 && c.second < 0) continue;
+    if (c.first < 0 || (r.wall < 0 && c.second < 0)) continue;
     c.point = r.point;
     c.normal = r.normal;
     c.force = r.normalForce + r.tangentialForce;

@@ -7,6 +7,11 @@
 #include "registry/factory.hpp"
 
 namespace dpm {
+namespace {
+
+constexpr std::uint32_t kStateVersion = 1;
+
+}  // namespace
 
 CgStage::CgStage(const Params& p, CgSettings settings, double endTime)
     : schedule_(p, {.interval = endTime / 100}),
@@ -32,15 +37,21 @@ bool CgStage::needsContacts(double time, long step, double dt, bool last) const 
 }
 
 void CgStage::saveState(BinaryWriter& out) const {
-  schedule_.saveState(out);
-  accumulator_.saveState(out);
-  writers_.saveState(out);
+  BinaryWriter state;
+  state.put<std::uint32_t>(kStateVersion);
+  schedule_.saveState(state);
+  accumulator_.saveState(state);
+  writers_.saveState(state);
+  out.putSection("cg", state);
 }
 
-void CgStage::resume(const std::filesystem::path& folder, BinaryReader& state) {
+void CgStage::resume(const std::filesystem::path& folder, BinaryReader& in) {
+  BinaryReader state = in.section("cg");
+  state.expectVersion(kStateVersion, "cg stage");
   schedule_.resume(state);
   accumulator_.restoreState(state);
-  writers_.resume(folder, state);
+  writers_.resume(folder, state, accumulator_.framesDone());
+  state.expectEnd();
 }
 
 void registerCgStage(Catalog& catalog) {

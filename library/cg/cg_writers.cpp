@@ -13,6 +13,7 @@
 #include "io/binary_stream.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/hdf5_layout.hpp"
+#include "io/snapshot_files.hpp"
 #include "io/vtk_write.hpp"
 
 namespace dpm {
@@ -20,10 +21,6 @@ namespace {
 
 constexpr const char* kCgFormatName = "dpmapp-cg";
 const char* const kAxisNames[3] = {"x", "y", "z"};
-
-std::string numbered(const std::string& base, std::uint64_t k, const std::string& extension) {
-  return base + "_" + snapshotGroupName(k) + extension;
-}
 
 }  // namespace
 
@@ -60,7 +57,6 @@ std::vector<std::filesystem::path> CgWriters::files() const {
 
 void CgWriters::open(const std::filesystem::path& folder) {
   folder_ = folder;
-  frames_ = 0;
   csvBytes_ = 0;
   if (settings_.hdf5) {
     Hdf5File f = Hdf5File::create(folder_ / (settings_.file + ".h5"));
@@ -91,7 +87,8 @@ void CgWriters::open(const std::filesystem::path& folder) {
   }
   if (settings_.vtk) pvd_.emplace(folder_ / (settings_.file + ".pvd"));
   if (settings_.csv) {
-    std::ofstream(folder_ / (settings_.file + ".csv"), std::ios::trunc);
+    const auto path = folder_ / (settings_.file + ".csv");
+    if (!std::ofstream(path, std::ios::trunc)) throw RunError("cannot create '" + path.string() + "'");
   }
 }
 
@@ -99,7 +96,6 @@ void CgWriters::write(const CgFrame& frame, const CgKernel& kernel) {
   if (settings_.hdf5) writeHdf5(frame, kernel);
   if (settings_.vtk) writeVti(frame);
   if (settings_.csv) writeCsv(frame);
-  ++frames_;
 }
 
 void CgWriters::writeHdf5(const CgFrame& frame, const CgKernel& kernel) const {
@@ -155,7 +151,7 @@ void CgWriters::writeVti(const CgFrame& frame) {
     for (long k = 0; k < points; ++k) array->SetTypedTuple(k, v.values.data() + k * v.components);
     image->GetPointData()->AddArray(array);
   }
-  const std::string name = numbered(settings_.file, frame.number, ".vti");
+  const std::string name = snapshotFileName(settings_.file, frame.number, "vti");
   writeVtk<vtkXMLImageDataWriter>(folder_ / name, image);
   pvd_->add(frame.time, name);
 }
@@ -192,27 +188,31 @@ void CgWriters::writeCsv(const CgFrame& frame) {
 }
 
 void CgWriters::saveState(BinaryWriter& out) const {
-  out.put<std::uint64_t>(frames_);
   out.put<std::uint64_t>(csvBytes_);
   if (pvd_) pvd_->saveState(out);
 }
 
-void CgWriters::resume(const std::filesystem::path& folder, BinaryReader& in) {
-  folder_ = folder;
-  frames_ = in.get<std::uint64_t>();
+void CgWriters::resume(const std::filesystem::path& folder, BinaryReader& in, std::uint64_t frames) {
   csvBytes_ = in.get<std::uint64_t>();
+  const auto entries = settings_.vtk ? PvdSeries::readState(in) : std::vector<PvdSeries::Entry>{};
+  // Everything is read and checked; only now touch the folder. What the stopped run wrote after the checkpoint goes.
+  folder_ = folder;
   if (settings_.vtk) {
     pvd_.emplace(folder_ / (settings_.file + ".pvd"));
-    pvd_->restore(PvdSeries::readState(in));
+    requireSeriesFiles(pvd_->file(), entries);
+    removeSnapshotsFrom(folder_, settings_.file, "vti", frames);
+    pvd_->restore(entries);
   }
-  if (settings_.hdf5) {  // frames written after the checkpoint go
+  if (settings_.hdf5) {
     const auto path = folder_ / (settings_.file + ".h5");
     if (!std::filesystem::exists(path)) throw RunError("cannot continue '" + path.string() + "': it is missing");
     Hdf5File f = Hdf5File::openForAppend(path);
-    const H5Handle frames = f.openGroup(f.root(), "frames");
-    for (const auto& name : f.children(frames.get()))
-      if (name.find_first_not_of("0123456789") == std::string::npos && std::stoull(name) >= frames_)
-        f.remove(frames.get(), name);
+    if (!f.hasAttribute(f.root(), "format") || f.stringAttribute(f.root(), "format") != kCgFormatName)
+      throw RunError("cannot continue '" + path.string() + "': it is not a dpmapp coarse-graining file");
+    const H5Handle group = f.openGroup(f.root(), "frames");
+    for (const auto& name : f.children(group.get()))
+      if (name.find_first_not_of("0123456789") == std::string::npos && std::stoull(name) >= frames)
+        f.remove(group.get(), name);
     f.flushAndClose();
   }
   if (settings_.csv) {

@@ -24,7 +24,8 @@ class CgWriters {
   void write(const CgFrame& frame, const CgKernel& kernel);
   std::vector<std::filesystem::path> files() const;  // the ones a user opens
   void saveState(BinaryWriter& out) const;
-  void resume(const std::filesystem::path& folder, BinaryReader& in);
+  // `frames`: how many the checkpoint had written (the accumulator's count); later ones are removed.
+  void resume(const std::filesystem::path& folder, BinaryReader& in, std::uint64_t frames);
 
  private:
   void writeHdf5(const CgFrame& frame, const CgKernel& kernel) const;
@@ -35,7 +36,6 @@ class CgWriters {
   const CgGrid& grid_;
   std::filesystem::path folder_;
   std::optional<PvdSeries> pvd_;
-  std::uint64_t frames_ = 0;
   std::uint64_t csvBytes_ = 0;
 };
 

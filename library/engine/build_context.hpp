@@ -70,6 +70,8 @@ class BuildContext {
   // every force computation (stress).
   bool energyAudit = false;
   bool recordContacts = false;
+  // The memory a component may allocate for itself (--max-memory, or the machine's; 0 if unknown).
+  double memoryBudgetBytes = 0;
   // The types of the case's 'motions', in order, for the components that name a motion by index (an actuator).
   std::vector<std::string> motionTypes;
 };

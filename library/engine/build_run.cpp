@@ -126,6 +126,8 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
   std::mt19937_64 rng(static_cast<std::uint64_t>(sim.integer("seed")));
   BuildContext context(species, settings.domain, settings.endTime, rng,
                        std::filesystem::path(loaded.path).parent_path());
+  // What a component may allocate for itself (a coarse-graining grid), as the resource guard budgets particles.
+  context.memoryBudgetBytes = limits.maxMemoryBytes > 0 ? limits.maxMemoryBytes : machineMemoryBytes();
 
   context.parameters = loaded.parameters ? loaded.parameters : std::make_shared<Parameters>();
   // Walls first (they need nothing else): regions may be the inside of a wall (inside_wall).
@@ -193,6 +195,8 @@ RunPlan buildRun(const LoadedCase& loaded, const BuildLimits& limits) {
     plan.checkpoints.atEnd = c.boolean("at_end");
   }
   plan.stages = buildAll<Stage>(root.list("stages"), context, errors);
+  for (std::size_t k = 0; k < plan.stages.size(); ++k)
+    if (Output* sampler = plan.stages[k]->duringRun()) plan.samplingStages.emplace_back(k, sampler);
   if (plan.outputs.size() == root.list("outputs").size() && plan.stages.size() == root.list("stages").size()) {
     std::vector<FilesOfComponent> files;
     for (std::size_t k = 0; k < plan.outputs.size(); ++k)

@@ -24,13 +24,9 @@ struct RunPlan {
   std::vector<SceneSource> startedFrom;  // other runs' files the scene was read from (from_file on hdf5)
   std::vector<std::string> notes;  // what was chosen, for the log ("time step 1e-6 s = t_c/51")
 
-  // The stages that sample the run as it goes (Stage::duringRun), with their index in 'stages'.
-  std::vector<std::pair<std::size_t, Output*>> samplingStages() const {
-    std::vector<std::pair<std::size_t, Output*>> list;
-    for (std::size_t k = 0; k < stages.size(); ++k)
-      if (Output* o = stages[k]->duringRun()) list.emplace_back(k, o);
-    return list;
-  }
+  // The stages that sample the run as it goes (Stage::duringRun), with their index in 'stages'; set with the
+  // stages (the run loop asks for them every step).
+  std::vector<std::pair<std::size_t, Output*>> samplingStages;
 };
 
 // Throws CaseError (with file:line:col) for problems only visible once things are built: overlapping

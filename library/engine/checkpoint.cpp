@@ -121,7 +121,7 @@ CheckpointContents captureCheckpoint(const RunPlan& plan, const CaseSource& sour
     plan.outputs[k]->saveState(state);
     c.outputs.push_back({plan.outputTypes.at(k), state.bytes()});
   }
-  for (const auto& [k, stage] : plan.samplingStages()) {
+  for (const auto& [k, stage] : plan.samplingStages) {
     BinaryWriter state;
     stage->saveState(state);
     c.outputs.push_back({samplingStageKey(k), state.bytes()});
@@ -191,7 +191,7 @@ void restoreCheckpoint(RunPlan& plan, const CheckpointContents& checkpoint, cons
       plan.outputs[k]->open(runFolder);
     }
   }
-  for (const auto& [k, stage] : plan.samplingStages()) {
+  for (const auto& [k, stage] : plan.samplingStages) {
     const std::string key = samplingStageKey(k);
     const auto saved = std::find_if(checkpoint.outputs.begin(), checkpoint.outputs.end(),
                                     [&](const auto& o) { return o.type == key; });

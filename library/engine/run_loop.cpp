@@ -20,7 +20,7 @@ void writeDueOutputs(RunPlan& plan) {
   const Simulation& sim = *plan.simulation;
   for (std::size_t k = 0; k < plan.outputs.size(); ++k)
     if (plan.outputs[k]->due(sim) && sim.outputEnabled(k)) plan.outputs[k]->write(sim);
-  for (auto& [k, stage] : plan.samplingStages())
+  for (auto& [k, stage] : plan.samplingStages)
     if (stage->due(sim)) stage->write(sim);
 }
 
@@ -31,7 +31,7 @@ std::vector<std::filesystem::path> closeOutputs(RunPlan& plan) {
     if (sim.outputEnabled(k)) plan.outputs[k]->write(sim);  // the final state (an output skips a step it wrote)
     for (auto& f : plan.outputs[k]->close(sim)) files.push_back(f);
   }
-  for (auto& [k, stage] : plan.samplingStages()) {
+  for (auto& [k, stage] : plan.samplingStages) {
     stage->write(sim);
     for (auto& f : stage->close(sim)) files.push_back(f);
   }
@@ -49,7 +49,7 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
   auto recordIfNeeded = [&](double time, long steps) {
     bool needed = false;
     for (auto& out : plan.outputs) needed = needed || out->needsContacts(time, steps, dt, atEnd(time));
-    for (auto& [k, stage] : plan.samplingStages()) needed = needed || stage->needsContacts(time, steps, dt, atEnd(time));
+    for (auto& [k, stage] : plan.samplingStages) needed = needed || stage->needsContacts(time, steps, dt, atEnd(time));
     sim.recordContacts(needed);
   };
   auto writeDue = [&] { writeDueOutputs(plan); };
@@ -59,7 +59,7 @@ RunReport runToEnd(RunPlan& plan, const std::filesystem::path& folder, const Run
     restoreCheckpoint(plan, *options.restart, folder, plan.notes);
   } else {
     for (auto& out : plan.outputs) out->open(folder);
-    for (auto& [k, stage] : plan.samplingStages()) stage->open(folder);
+    for (auto& [k, stage] : plan.samplingStages) stage->open(folder);
     recordIfNeeded(sim.time(), sim.steps());
     sim.ensureForces();
   }

@@ -20,9 +20,13 @@ RunSnapshotFile::RunSnapshotFile(const std::filesystem::path& path) : file_(Hdf5
   }
 }
 
-SnapshotParticles RunSnapshotFile::read(std::uint64_t snapshot) const {
+H5Handle RunSnapshotFile::snapshotGroup(std::uint64_t snapshot) const {
   const H5Handle snapshots = file_.openGroup(file_.root(), "snapshots");
-  const H5Handle group = file_.openGroup(snapshots.get(), snapshotGroupName(snapshot));
+  return file_.openGroup(snapshots.get(), snapshotGroupName(snapshot));
+}
+
+SnapshotParticles RunSnapshotFile::read(std::uint64_t snapshot) const {
+  const H5Handle group = snapshotGroup(snapshot);
   const hid_t g = group.get();
   SnapshotParticles p;
   p.position = file_.readVectors(g, "position");

@@ -26,6 +26,9 @@ class RunSnapshotFile {
   const std::vector<double>& times() const { return times_; }  // of the complete snapshots, in order
   const std::vector<std::string>& speciesNames() const { return species_; }  // the source case's, by index
   SnapshotParticles read(std::uint64_t snapshot) const;
+  // For readers of the other datasets of a snapshot (coarse-graining: masses, ids, contacts).
+  const Hdf5File& file() const { return file_; }
+  H5Handle snapshotGroup(std::uint64_t snapshot) const;
 
  private:
   Hdf5File file_;

@@ -42,7 +42,7 @@ outputs:
   - {{type: hdf5, interval: 0.005 s, contacts: {contacts}}}
 checkpoint: {{every_steps: 150}}
 stages:
-  - {{type: cg, file: profile, average: xy, points: [192], kernel: lucy, width: 1 mm, mode: instantaneous,
+  - {{type: cg, file: profile, average: xy, points: [768], kernel: lucy, width: 1 mm, mode: instantaneous,
      interval: 0.005 s, fields: [density, velocity, stress, interaction_force]}}
   - {{type: cg, file: box, average: xyz, mode: instantaneous, interval: 0.005 s, fields: [density, contact_stress]}}
   - {{type: cg, file: mean, average: xy, points: [24], width_in_diameters: 1, start: 0.02 s, interval: 0.005 s,
@@ -89,16 +89,16 @@ class CgStage(unittest.TestCase):
     def test_depth_profile_integrates_to_the_mass(self):
         # The grid covers the whole height and the kernel reaches no face (the floor at z = 0 is 4 mm above the
         # grid's bottom), so the integral is exactly M but for the midpoint rule on the grid: Lucy's kernel is C2 at
-        # its cut-off (its third derivative jumps), which leaves a quadrature error per particle that depends on
-        # where it sits between points; with spacing width/8 (0.125 mm) measured up to 1.4e-5. Tolerance 5e-5: a
-        # kernel normalised in the wrong dimension or a lost particle is off by far more.
+        # its cut-off (its third derivative jumps), which leaves an O(h^4) quadrature error that depends on where
+        # each particle sits between points (measured 1.4e-5, 7.9e-7, 5.4e-8 at h = c/8, c/16, c/32). With h = c/32
+        # (768 points): tolerance 2e-7. A kernel normalised in the wrong dimension or a lost particle is far off.
         with h5py.File(self.whole / "profile.h5", "r") as f:
             z = f["grid"]["z"][()]
             dz = z[1] - z[0]
             for k, snap in enumerate(self.snapshots()):
                 rho = f["frames"][f"{k:06d}"]["density"][()]
                 total = rho.sum() * dz * 0.012 * 0.012
-                self.assertAlmostEqual(total / snap["mass"].sum(), 1.0, delta=5e-5)
+                self.assertAlmostEqual(total / snap["mass"].sum(), 1.0, delta=2e-7)
 
     def test_whole_box_density_and_virial(self):
         # Averaged over the box the kernel is 1/V: density M/V and contact stress sum l f / V exactly (round-off).
@@ -149,6 +149,15 @@ class CgStage(unittest.TestCase):
         self.assertEqual(len(a), 1)
         for field in a["000000"]:
             np.testing.assert_array_equal(a["000000"][field], b["000000"][field])
+
+    def test_snapshots_of_another_case_and_a_folder_holding_the_run_are_refused(self):
+        (self.dir / "other.yaml").write_text(CASE.format(contacts="true").replace("glass", "sand"))
+        p = run(["cg", "other.yaml", "--from", "whole", "--snapshots", "whole/particles.h5", "-o", "elsewhere"],
+                self.dir, expect=1)
+        self.assertIn("coarse-grain them with the case of their run", p.stderr)
+        p = run(["cg", "layer.yaml", "--from", "whole", "-o", ".", "--overwrite"], self.dir, expect=64)
+        self.assertIn("would hold the run folder", p.stderr)
+        self.assertTrue((self.whole / "particles.h5").exists())
 
     def test_contact_fields_need_contacts_in_the_snapshots(self):
         (self.dir / "bare.yaml").write_text(CASE.format(contacts="false"))

@@ -125,7 +125,7 @@ CgResult coarseGrain(const CgSnapshot& snap, const CgGroup& group, const CgGrid&
                      const std::vector<std::string>& fields, int speciesCount = 1) {
   CgResult r{CgLayout(sumsOfFields(fields), speciesCount), {}, grid.points(), speciesCount};
   r.sums.assign(static_cast<std::size_t>(grid.points() * r.layout.stride()), 0.0);
-  accumulateCg(snap, group, grid, kernel, r.layout, 1.0, r.sums);
+  accumulateCg(snap, group, grid, kernel, r.layout, r.sums);
   for (double& v : r.sums) v /= grid.averagedExtent();  // what CgAccumulator::closeFrame does with one sample
   return r;
 }
@@ -250,12 +250,9 @@ TEST(CgKernel, GradientMatchesFiniteDifferenceOfValue) {
 // the segment (referenceLineIntegral: 100,000 points per piece, error < 1e-10 phi(0)). Segments through the
 // centre, inside, partly outside, crossing the support off the centre, and two that miss it (0 exactly), for every
 // kernel in 1, 2, 3 dimensions (the first D components of each 3-vector). Tolerance 1e-8 phi(0), phi(0) being
-// the largest value the integral can take; except Lucy on a segment that misses the centre in 2D or 3D
-// (closest approach d > 0): the library integrates it with six-point Gauss-Legendre on each side of the closest
-// approach, exact only for d = 0 (then the integrand is a polynomial in s). For d > 0 the term u^3 =
-// (d^2 + t^2)^(3/2) / c^3 is not a polynomial: over a whole chord the rule's error peaks near d = 0.074 c (one of
-// the segments passes there), and over 200,000 random segments (against 300-point Gauss-Legendre) it stays below
-// 2.3e-6 phi(0): tolerance 1e-5 phi(0) there.
+// the largest value the integral can take: every kernel's line integral is in closed form (Lucy's too, off the
+// centre, where a six-point Gauss-Legendre rule once erred by up to 2.3e-6 phi(0) near d = 0.074 c: one of the
+// segments passes there).
 TEST(CgKernel, LineIntegralMatchesQuadratureAlongSegments) {
   struct Segment {
     const char* what;
@@ -289,10 +286,10 @@ TEST(CgKernel, LineIntegralMatchesQuadratureAlongSegments) {
         EXPECT_GT(want, 0.0);
         double pp = 0, pb = 0, bb = 0;  // the closest approach d^2 = pp - pb^2 / bb
         for (int a = 0; a < dims; ++a) pp += p[a] * p[a], pb += p[a] * b[a], bb += b[a] * b[a];
-        const bool quadrature = t == CgKernelType::Lucy && pp - pb * pb / bb > 1e-20 * c * c;
-        EXPECT_NEAR(got, want, (quadrature ? 1e-5 : 1e-8) * k.value(0))
+        const bool offCentre = t == CgKernelType::Lucy && pp - pb * pb / bb > 1e-20 * c * c;
+        EXPECT_NEAR(got, want, 1e-8 * k.value(0))
             << nameOf(t) << " in " << dims << "D, " << seg.what;
-        double& w = quadrature ? worstLucy : worst;
+        double& w = offCentre ? worstLucy : worst;
         w = std::max(w, std::abs(got - want) / k.value(0));
       }
       // A segment of zero length is the kernel at its point.
@@ -459,7 +456,8 @@ TEST(CgAveragedEverywhere, DensityIsMassOverVolumeAndStressIsTheVirial) {
   settings.kernel = CgKernelType::Gaussian;
   settings.width = 1;  // what readCgSettings sets with no resolved direction
   settings.bounds = Box{lo, hi};
-  settings.periodic = {0, 0, 0};
+  settings.periodic = {false, false, false};
+  settings.domain = Box{lo, hi};
   settings.hasSpecies = {1};
   settings.speciesNames = {"grain"};
   settings.fields = {"density", "contact_stress"};
@@ -553,21 +551,17 @@ TEST(CgSpecies, PerSpeciesFieldsSumToTheTotal) {
     addWallContact(s, i, Vec3(r.x(), r.y(), 0), normalVector(rng, 1));
   }
 
-  // The Gaussian's line integral is in closed form, and so is Lucy's along a line through the point (1D); in 2D
-  // Lucy's six-point Gauss-Legendre errs by up to ~2e-6 phi(0) per branch (see LineIntegralMatchesQuadrature...),
-  // differently for the whole branch and its two halves: its contact stress adds up within 1e-5 only.
+  // Every kernel's line integral is in closed form: the whole branch and its two halves agree to round-off.
   struct Setting {
     std::string label;
     CgGrid grid;
     CgKernel kernel;
-    double stressTolerance;
   };
   const Setting settings[] = {
       {"gaussian_xz", CgGrid({CgAxis{0, 0, 1, 20}, CgAxis{2, 0, 1, 20}}, lo, hi),
-       kernelOf(CgKernelType::Gaussian, 0.1, 2), 1e-10},
-      {"lucy_z", CgGrid({CgAxis{2, 0, 1, 40}}, lo, hi), kernelOf(CgKernelType::Lucy, 0.2, 1), 1e-10},
-      {"lucy_xz", CgGrid({CgAxis{0, 0, 1, 20}, CgAxis{2, 0, 1, 20}}, lo, hi),
-       kernelOf(CgKernelType::Lucy, 0.2, 2), 1e-5},
+       kernelOf(CgKernelType::Gaussian, 0.1, 2)},
+      {"lucy_z", CgGrid({CgAxis{2, 0, 1, 40}}, lo, hi), kernelOf(CgKernelType::Lucy, 0.2, 1)},
+      {"lucy_xz", CgGrid({CgAxis{0, 0, 1, 20}, CgAxis{2, 0, 1, 20}}, lo, hi), kernelOf(CgKernelType::Lucy, 0.2, 2)},
   };
   const std::vector<std::string> names = {"density", "momentum", "contact_stress", "interaction_force"};
   const CgGroup a = groupOf({1, 0}), b = groupOf({0, 1}), both = groupOf({1, 1});
@@ -575,7 +569,8 @@ TEST(CgSpecies, PerSpeciesFieldsSumToTheTotal) {
     const CgGrid& grid = setting.grid;
     const CgKernel& kernel = setting.kernel;
     auto expectSum = [&](const std::vector<double>& fa, const std::vector<double>& fb, const std::vector<double>& total,
-                         const std::string& what, double tolerance = 1e-10) {
+                         const std::string& what) {
+      const double tolerance = 1e-10;  // round-off
       const double scale = std::max(maxAbs(total), maxAbs(fa));
       ASSERT_GT(scale, 0.0) << setting.label << " " << what;
       double worst = 0;
@@ -587,8 +582,7 @@ TEST(CgSpecies, PerSpeciesFieldsSumToTheTotal) {
       const auto ra = coarseGrain(s, a, grid, kernel, names, 2), rb = coarseGrain(s, b, grid, kernel, names, 2);
       const auto rt = coarseGrain(s, both, grid, kernel, names, 2);
       for (const char* n : {"density", "momentum"}) expectSum(ra.field(n), rb.field(n), rt.field(n), n);
-      expectSum(ra.field("contact_stress"), rb.field("contact_stress"), rt.field("contact_stress"), "contact_stress",
-                setting.stressTolerance);
+      expectSum(ra.field("contact_stress"), rb.field("contact_stress"), rt.field("contact_stress"), "contact_stress");
       // With walls, the two species' interaction forces add up to the walls' force on the whole.
       expectSum(ra.field("interaction_force"), rb.field("interaction_force"), rt.field("interaction_force"),
                 "interaction_force_with_walls");
