@@ -52,17 +52,26 @@ CgAccumulator::CgAccumulator(CgSettings settings)
         g.hasSpecies[k] = 1;
         groups_.push_back(std::move(g));
       }
-  // Before anything is allocated: the sums and one frame's fields, per group, against the build's budget.
-  int values = layout_.stride();
+  // Before anything is allocated: the open frames' sums (and a sample's, when smoothing) and one frame's
+  // fields, per group, against the build's budget.
+  const std::uint64_t buffers = maxOpenFrames() + (settings_.mode == CgTimeMode::Smoothed ? 1 : 0);
+  double values = static_cast<double>(buffers) * layout_.stride();
   for (const CgFieldInfo* f : fields_) values += f->components < 0 ? static_cast<int>(settings_.speciesNames.size()) : f->components;
   const double bytes = 8.0 * static_cast<double>(grid_.points()) * values * static_cast<double>(groups_.size());
+  const std::string what = buffers > 1 ? " (the sums of " + std::to_string(buffers) + " frames and a frame's fields)" : "";
   const double budget = settings_.memoryBudgetBytes > 0 ? settings_.memoryBudgetBytes : kFallbackBudgetBytes;
   if (bytes > budget)
     throw CaseError(settings_.where, "this coarse-graining would need " + formatBytes(bytes) + " (" +
-                                         std::to_string(grid_.points()) + " points x " + std::to_string(values) +
-                                         " values x " + std::to_string(groups_.size()) + " groups), more than " +
+                                         std::to_string(grid_.points()) + " points x " + formatNumber(values) +
+                                         " values" + what + " x " + std::to_string(groups_.size()) + " groups), more than " +
                                          formatBytes(budget) + " (--max-memory, or the machine's): use fewer points or fields");
-  sums_.assign(groups_.size(), std::vector<double>(static_cast<std::size_t>(grid_.points() * layout_.stride()), 0.0));
+  if (settings_.mode == CgTimeMode::Smoothed)
+    sampleSums_.assign(groups_.size(), std::vector<double>(static_cast<std::size_t>(grid_.points() * layout_.stride()), 0.0));
+}
+
+std::uint64_t CgAccumulator::maxOpenFrames() const {
+  if (settings_.mode != CgTimeMode::Smoothed) return 1;
+  return static_cast<std::uint64_t>(std::floor(2 * timeReach() / settings_.frameInterval)) + 2;
 }
 
 bool CgAccumulator::wants(double t) const {
@@ -91,84 +100,135 @@ void CgAccumulator::setKernel(const CgSnapshot& first) {
   kernel_.emplace(settings_.kernel, width, cutoff, grid_.dims());
 }
 
+CgAccumulator::OpenFrame& CgAccumulator::openFrame(long index) {
+  OpenFrame frame;
+  frame.index = index;
+  frame.sums.assign(groups_.size(), std::vector<double>(static_cast<std::size_t>(grid_.points() * layout_.stride()), 0.0));
+  open_.push_back(std::move(frame));
+  return open_.back();
+}
+
+void CgAccumulator::addToFrame(OpenFrame& frame, double weight, double time) {
+  if (frame.samples == 0) frame.firstTime = time;
+  frame.lastTime = time;
+  frame.weight += weight;
+  frame.weightedTime += weight * time;
+  ++frame.samples;
+}
+
 std::vector<CgFrame> CgAccumulator::add(const CgSnapshot& snapshot) {
   if (!kernel_) setKernel(snapshot);
   std::vector<CgFrame> done;
-  if (settings_.mode == CgTimeMode::Average) {
-    const long window = settings_.window > 0
-                            ? static_cast<long>(std::floor((snapshot.time - settings_.start) / settings_.window + 1e-9))
-                            : 0;
-    if (samples_ > 0 && window != window_) done.push_back(closeFrame());
-    window_ = window;
+  if (settings_.mode == CgTimeMode::Smoothed) {
+    addSmoothed(snapshot, done);
+    return done;
   }
-  for (std::size_t g = 0; g < groups_.size(); ++g) accumulateCg(snapshot, groups_[g], grid_, *kernel_, layout_, sums_[g]);
-  if (samples_ == 0) firstTime_ = snapshot.time;
-  lastTime_ = snapshot.time;
-  timeSum_ += snapshot.time;
-  ++samples_;
-  if (settings_.mode == CgTimeMode::Instantaneous) done.push_back(closeFrame());
+  // Instantaneous and average: one frame open at a time; the sample is summed straight into it.
+  const long window = settings_.mode == CgTimeMode::Average && settings_.window > 0
+                          ? static_cast<long>(std::floor((snapshot.time - settings_.start) / settings_.window + 1e-9))
+                          : 0;
+  if (!open_.empty() && open_.front().index != window) done.push_back(closeFrame(open_.front())), open_.clear();
+  OpenFrame& frame = open_.empty() ? openFrame(window) : open_.front();
+  for (std::size_t g = 0; g < groups_.size(); ++g) accumulateCg(snapshot, groups_[g], grid_, *kernel_, layout_, frame.sums[g]);
+  addToFrame(frame, 1.0, snapshot.time);
+  if (settings_.mode == CgTimeMode::Instantaneous) done.push_back(closeFrame(frame)), open_.clear();
   return done;
+}
+
+// A sample at t counts in every frame whose time t_k is within the temporal kernel's reach, with the weight
+// exp(-(t - t_k)^2 / 2 tau^2); each frame is normalised by its weights' sum, so that a field constant in time
+// stays exactly constant, at the ends of the sampled span too. The frames before t's reach are complete.
+void CgAccumulator::addSmoothed(const CgSnapshot& snapshot, std::vector<CgFrame>& done) {
+  const double t = snapshot.time, reach = timeReach(), tau = settings_.timeWidth;
+  while (!open_.empty() && frameTime(open_.front().index) + reach < t) {
+    done.push_back(closeFrame(open_.front()));
+    open_.erase(open_.begin());
+  }
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    std::fill(sampleSums_[g].begin(), sampleSums_[g].end(), 0.0);
+    accumulateCg(snapshot, groups_[g], grid_, *kernel_, layout_, sampleSums_[g]);
+  }
+  const long first = std::max(0L, static_cast<long>(std::ceil((t - reach - settings_.start) / settings_.frameInterval)));
+  for (long k = first; frameTime(k) <= t + reach && frameTime(k) <= settings_.end; ++k) {
+    auto it = std::find_if(open_.begin(), open_.end(), [k](const OpenFrame& f) { return f.index == k; });
+    OpenFrame& frame = it != open_.end() ? *it : openFrame(k);
+    const double u = (t - frameTime(k)) / tau, weight = std::exp(-0.5 * u * u);
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      const std::vector<double>& sample = sampleSums_[g];
+      std::vector<double>& sums = frame.sums[g];
+      for (std::size_t i = 0; i < sums.size(); ++i) sums[i] += weight * sample[i];
+    }
+    addToFrame(frame, weight, t);
+  }
 }
 
 std::vector<CgFrame> CgAccumulator::finish() {
   std::vector<CgFrame> done;
-  if (samples_ > 0) done.push_back(closeFrame());
+  for (OpenFrame& frame : open_)
+    if (frame.samples > 0) done.push_back(closeFrame(frame));
+  open_.clear();
   return done;
 }
 
-CgFrame CgAccumulator::closeFrame() {
+CgFrame CgAccumulator::closeFrame(OpenFrame& open) {
   CgFrame frame;
   frame.number = framesDone_++;
-  frame.samples = samples_;
-  frame.time = timeSum_ / static_cast<double>(samples_);
-  frame.firstTime = firstTime_, frame.lastTime = lastTime_;
-  const double scale = 1.0 / (static_cast<double>(samples_) * grid_.averagedExtent());
+  frame.samples = open.samples;
+  frame.time = settings_.mode == CgTimeMode::Smoothed ? frameTime(open.index) : open.weightedTime / open.weight;
+  frame.firstTime = open.firstTime, frame.lastTime = open.lastTime;
+  const double scale = 1.0 / (open.weight * grid_.averagedExtent());
   const int speciesCount = static_cast<int>(settings_.speciesNames.size());
   for (std::size_t g = 0; g < groups_.size(); ++g) {
-    std::vector<double>& sums = sums_[g];
+    std::vector<double>& sums = open.sums[g];
     for (double& v : sums) v *= scale;
     for (const CgFieldInfo* f : fields_) {
       CgFieldValues values{groups_[g].name, f, f->components < 0 ? speciesCount : f->components,
                            deriveCgField(*f, sums, layout_, grid_.points(), speciesCount)};
       frame.fields.push_back(std::move(values));
     }
-    std::fill(sums.begin(), sums.end(), 0.0);
   }
-  samples_ = 0;
-  timeSum_ = 0;
   return frame;
 }
 
 void CgAccumulator::saveState(BinaryWriter& out) const {
   out.put<std::uint8_t>(kernel_ ? 1 : 0);
   out.put<double>(kernel_ ? kernel_->width() : 0.0);
-  out.put<std::uint64_t>(samples_);
   out.put<std::uint64_t>(framesDone_);
-  out.put<std::int64_t>(window_);
-  out.put<double>(timeSum_);
-  out.put<double>(firstTime_);
-  out.put<double>(lastTime_);
-  for (const auto& sums : sums_) out.putArray(sums);
+  out.put<std::uint64_t>(open_.size());
+  for (const OpenFrame& f : open_) {
+    out.put<std::int64_t>(f.index);
+    out.put<double>(f.weight);
+    out.put<double>(f.weightedTime);
+    out.put<double>(f.firstTime);
+    out.put<double>(f.lastTime);
+    out.put<std::uint64_t>(f.samples);
+    for (const auto& sums : f.sums) out.putArray(sums);
+  }
 }
 
 void CgAccumulator::restoreState(BinaryReader& in) {
   const bool hasKernel = in.get<std::uint8_t>() != 0;
   const double width = in.get<double>();
-  samples_ = in.getCount(kMaxSnapshots, "coarse-graining samples");
   framesDone_ = in.getCount(kMaxSnapshots, "coarse-graining frames");
-  window_ = in.get<std::int64_t>();
-  timeSum_ = in.get<double>();
-  firstTime_ = in.get<double>();
-  lastTime_ = in.get<double>();
   if (hasKernel && !(std::isfinite(width) && width > 0)) in.fail("the kernel width is not a length");
   kernel_.reset();
   if (hasKernel)
     kernel_.emplace(settings_.kernel, width,
                     settings_.kernel == CgKernelType::Gaussian ? settings_.cutoffInWidths * width : width, grid_.dims());
-  for (auto& sums : sums_) {
-    auto stored = in.getArray<double>();
-    if (stored.size() != sums.size()) in.fail("the coarse-graining sums do not match the stage's grid and fields");
-    sums = std::move(stored);
+  open_.clear();
+  const std::uint64_t openCount = in.getCount(maxOpenFrames(), "open coarse-graining frames");
+  for (std::uint64_t n = 0; n < openCount; ++n) {
+    OpenFrame& f = openFrame(static_cast<long>(in.get<std::int64_t>()));
+    f.weight = in.get<double>();
+    f.weightedTime = in.get<double>();
+    f.firstTime = in.get<double>();
+    f.lastTime = in.get<double>();
+    f.samples = in.getCount(kMaxSnapshots, "coarse-graining samples");
+    for (auto& sums : f.sums) {
+      auto stored = in.getArray<double>();
+      if (stored.size() != sums.size()) in.fail("the coarse-graining sums do not match the stage's grid and fields");
+      sums = std::move(stored);
+    }
   }
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The time side of a coarse-graining stage: samples go in (from the running simulation or from an earlier
-// run's snapshots, the same way), frames come out: one per sample (mode instantaneous) or the average of the
-// samples of each window (mode average). Averaging averages the additive sums (mass, momentum, momentum flux,
-// contact stress, ...); the fields are derived from the averages (the velocity is <j> / <rho>, the kinetic
-// stress is about the averaged velocity).
+// run's snapshots, the same way), frames come out: one per sample (mode instantaneous), the average of the
+// samples of each window (mode average), or a Gaussian-weighted average of the samples about each frame's time
+// (mode smoothed). Averaging averages the additive sums (mass, momentum, momentum flux, contact stress, ...);
+// the fields are derived from the averages (the velocity is <j> / <rho>, the kinetic stress is about the
+// averaged velocity).
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,7 +30,7 @@ struct CgFieldValues {
 
 struct CgFrame {
   std::uint64_t number = 0;
-  double time = 0;              // mean time of its samples
+  double time = 0;              // mean time of its samples (mode smoothed: the time it is centred on)
   double firstTime = 0, lastTime = 0;
   std::uint64_t samples = 0;
   std::vector<CgFieldValues> fields;
@@ -48,7 +49,7 @@ class CgAccumulator {
   bool wants(double t) const;
   // Adds a sample; returns the frames it completed (the sample itself, or the window before it).
   std::vector<CgFrame> add(const CgSnapshot& snapshot);
-  // The last window, if it has samples.
+  // The frames still open, if they have samples.
   std::vector<CgFrame> finish();
   std::uint64_t framesDone() const { return framesDone_; }
 
@@ -56,18 +57,33 @@ class CgAccumulator {
   void restoreState(BinaryReader& in);
 
  private:
+  // A frame being summed: its samples' weighted sums per group (points x stride).
+  struct OpenFrame {
+    long index = 0;  // the window (mode average) or the frame's number (mode smoothed)
+    double weight = 0, weightedTime = 0;  // sum of the samples' weights, and of weight x time
+    double firstTime = 0, lastTime = 0;
+    std::uint64_t samples = 0;
+    std::vector<std::vector<double>> sums;
+  };
   void setKernel(const CgSnapshot& first);
-  CgFrame closeFrame();
+  OpenFrame& openFrame(long index);
+  void addToFrame(OpenFrame& frame, double weight, double time);
+  void addSmoothed(const CgSnapshot& snapshot, std::vector<CgFrame>& done);
+  CgFrame closeFrame(OpenFrame& frame);
+  double frameTime(long index) const { return settings_.start + static_cast<double>(index) * settings_.frameInterval; }
+  // How many frames can be open at once: one, or those within a sample's reach in time (mode smoothed).
+  std::uint64_t maxOpenFrames() const;
+  double timeReach() const { return settings_.timeCutoffInWidths * settings_.timeWidth; }
+
   CgSettings settings_;
   CgGrid grid_;
   CgLayout layout_;
   std::vector<const CgFieldInfo*> fields_;
   std::vector<CgGroup> groups_;
   std::optional<CgKernel> kernel_;
-  std::vector<std::vector<double>> sums_;  // per group, points x stride
-  std::uint64_t samples_ = 0, framesDone_ = 0;
-  long window_ = -1;  // the window being filled (mode average)
-  double timeSum_ = 0, firstTime_ = 0, lastTime_ = 0;
+  std::vector<OpenFrame> open_;  // in time order; mode smoothed has one per frame time within reach
+  std::vector<std::vector<double>> sampleSums_;  // mode smoothed: one sample's sums per group, then weighted into frames
+  std::uint64_t framesDone_ = 0;
 };
 
 }  // namespace dpm

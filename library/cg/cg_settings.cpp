@@ -24,6 +24,27 @@ std::vector<std::string> fieldNames() {
   return names;
 }
 
+// The temporal kernel's keys belong to mode smoothed, and it needs its width.
+void readSmoothing(const Params& p, CgSettings& s, Diagnostics& errors) {
+  const bool smoothed = s.mode == CgTimeMode::Smoothed;
+  for (const char* key : {"time_width", "frame_interval"})
+    if (p.has(key) && !smoothed)
+      errors.error(p.whereOf(key), std::string("'") + key + "' is for mode: smoothed");
+  if (!smoothed) return;
+  if (!p.has("time_width")) {
+    errors.error(p.whereOf("mode"), "mode: smoothed needs 'time_width', the temporal Gaussian's standard deviation");
+    return;
+  }
+  s.timeWidth = p.real("time_width");
+  s.timeCutoffInWidths = p.real("time_cutoff");
+  s.frameInterval = p.has("frame_interval") ? p.real("frame_interval") : s.timeWidth;
+  // A bound on the frames open at once (each holds a grid's sums): finer spacing only repeats the same average.
+  if (s.frameInterval < s.timeWidth / 1000)
+    errors.error(p.whereOf("frame_interval"), "frame_interval is less than a thousandth of time_width (" +
+                                                  formatNumber(s.timeWidth) + " s): the frames would repeat each other; "
+                                                  "use at least " + formatNumber(s.timeWidth / 1000) + " s");
+}
+
 }  // namespace
 
 void declareCgKeys(Spec& s) {
@@ -60,13 +81,26 @@ void declareCgKeys(Spec& s) {
       .byDefault("false");
   s.choices("fields", fieldNames(), "the fields written (docs/coarse-graining.md defines each)")
       .byDefault("volume_fraction density velocity kinetic_stress contact_stress stress");
-  s.choice("mode", {"instantaneous", "average"},
-           "instantaneous: one frame per sample; average: the samples of each window averaged into one frame")
+  s.choice("mode", {"instantaneous", "average", "smoothed"},
+           "instantaneous: one frame per sample; average: the samples of each window averaged into one frame; "
+           "smoothed: one frame every frame_interval, the samples weighted by a Gaussian in time about it")
       .byDefault("average");
   s.real("start", Dimension::Time(), "the first time sampled").byDefault("0 s").in(Range::nonNegative());
   s.real("end", Dimension::Time(), "the last time sampled (default: the end time)").optional().in(Range::positive());
   s.real("window", Dimension::Time(), "mode average: one frame per window of this length from start (default: one "
                                       "frame over start..end)")
+      .optional()
+      .in(Range::positive());
+  s.real("time_width", Dimension::Time(),
+         "mode smoothed: the temporal Gaussian's standard deviation (its weights are renormalised over the samples "
+         "within time_cutoff of a frame)")
+      .optional()
+      .in(Range::positive());
+  s.real("time_cutoff", Dimension::none(), "mode smoothed: the temporal Gaussian's reach, in time widths")
+      .byDefault("3")
+      .in(Range::atLeast(1));
+  s.real("frame_interval", Dimension::Time(), "mode smoothed: one frame every frame_interval from start (default: "
+                                              "time_width)")
       .optional()
       .in(Range::positive());
   declareScheduleKeys(s, "samples", "end_time / 100");
@@ -149,7 +183,9 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
                                   "none (it is a step): use kernel: lucy or gaussian");
   }
 
-  s.mode = p.string("mode") == "instantaneous" ? CgTimeMode::Instantaneous : CgTimeMode::Average;
+  const std::string& mode = p.string("mode");
+  s.mode = mode == "instantaneous" ? CgTimeMode::Instantaneous : mode == "smoothed" ? CgTimeMode::Smoothed
+                                                                                   : CgTimeMode::Average;
   s.start = p.real("start");
   // Without 'end', to the run's last state (which the last step may put a fraction of a step past end_time).
   s.end = p.has("end") ? p.real("end") : std::numeric_limits<double>::infinity();
@@ -161,6 +197,7 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
       errors.error(p.whereOf("window"), "'window' is for mode: average (mode: instantaneous writes every sample)");
     s.window = p.real("window");
   }
+  readSmoothing(p, s, errors);
   const bool profile = s.resolved.size() <= 1;
   s.hdf5 = true, s.vtk = !profile, s.csv = profile;
   if (p.has("formats")) {

@@ -15,7 +15,7 @@ class BuildContext;
 class Params;
 class Spec;
 
-enum class CgTimeMode { Instantaneous, Average };
+enum class CgTimeMode { Instantaneous, Average, Smoothed };
 
 struct CgSettings {
   std::string file;  // base name of the stage's files in the run folder
@@ -35,6 +35,9 @@ struct CgSettings {
   CgTimeMode mode = CgTimeMode::Average;
   double start = 0, end = 0;  // s: the samples taken
   double window = 0;          // s: one averaged frame per window (0: one frame over [start, end])
+  double timeWidth = 0;       // s: mode smoothed, the temporal Gaussian's standard deviation ...
+  double timeCutoffInWidths = 3;  // ... cut at this many of them
+  double frameInterval = 0;   // s: mode smoothed, the spacing of the frames' times from start
   bool hdf5 = true, vtk = false, csv = false;
   double memoryBudgetBytes = 0;  // what its sums and a frame may take (BuildContext's; 0: unknown)
   SourceLocation where, fieldsWhere, widthWhere;

@@ -9,7 +9,8 @@
 namespace dpm {
 namespace {
 
-constexpr std::uint32_t kStateVersion = 1;
+// 2: the accumulator's open frames (mode smoothed has several).
+constexpr std::uint32_t kStateVersion = 2;
 
 }  // namespace
 
