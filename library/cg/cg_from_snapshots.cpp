@@ -30,7 +30,7 @@ CgFromSnapshotsReport runCgOnSnapshots(RunPlan& plan, const std::filesystem::pat
                        "pressure, ...) or rerun with contacts");
       cg->writeFrames(acc.add(reader.read(k, acc.needsContacts())));
     }
-    cg->writeFrames(acc.finish());
+    cg->finish();
     for (auto& f : cg->writers().files()) report.files.push_back(f);
   }
   if (report.stages == 0)

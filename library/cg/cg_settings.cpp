@@ -104,9 +104,10 @@ void declareCgKeys(Spec& s) {
       .optional()
       .in(Range::positive());
   declareScheduleKeys(s, "samples", "end_time / 100");
-  s.choices("formats", {"hdf5", "vtk", "csv"},
+  s.choices("formats", {"hdf5", "vtk", "csv", "png"},
             "what is written: hdf5 (every frame, docs/coarse-graining.md), vtk (image data series for ParaView), csv "
-            "(one resolved direction or none). Default: hdf5 and csv with at most one resolved direction, hdf5 and vtk "
+            "(one resolved direction or none), png (one resolved direction: a plot of each field's profile in the last "
+            "frame, FILE_<field>.png). Default: hdf5 and csv with at most one resolved direction, hdf5 and vtk "
             "otherwise")
       .optional();
 }
@@ -203,7 +204,10 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
   if (p.has("formats")) {
     const auto& f = p.strings("formats");
     auto has = [&](const char* w) { return std::find(f.begin(), f.end(), w) != f.end(); };
-    s.hdf5 = has("hdf5"), s.vtk = has("vtk"), s.csv = has("csv");
+    s.hdf5 = has("hdf5"), s.vtk = has("vtk"), s.csv = has("csv"), s.png = has("png");
+    if (s.png && s.resolved.size() != 1)
+      errors.error(p.whereOf("formats"), "png plots profiles: it needs exactly one resolved direction, and average: " +
+                                             average + " resolves " + std::to_string(s.resolved.size()));
     if (s.csv && !profile)
       errors.error(p.whereOf("formats"), "csv holds profiles: it needs at most one resolved direction, and average: " +
                                              average + " resolves " + std::to_string(s.resolved.size()));

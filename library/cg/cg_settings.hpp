@@ -38,7 +38,7 @@ struct CgSettings {
   double timeWidth = 0;       // s: mode smoothed, the temporal Gaussian's standard deviation ...
   double timeCutoffInWidths = 3;  // ... cut at this many of them
   double frameInterval = 0;   // s: mode smoothed, the spacing of the frames' times from start
-  bool hdf5 = true, vtk = false, csv = false;
+  bool hdf5 = true, vtk = false, csv = false, png = false;
   double memoryBudgetBytes = 0;  // what its sums and a frame may take (BuildContext's; 0: unknown)
   SourceLocation where, fieldsWhere, widthWhere;
 };

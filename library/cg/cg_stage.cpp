@@ -28,8 +28,13 @@ void CgStage::write(const Simulation& s) {
   writeFrames(accumulator_.add(snapshotOf(s, accumulator_.needsContacts())));
 }
 
-std::vector<std::filesystem::path> CgStage::close(const Simulation&) {
+void CgStage::finish() {
   writeFrames(accumulator_.finish());
+  writers_.close();
+}
+
+std::vector<std::filesystem::path> CgStage::close(const Simulation&) {
+  finish();
   return writers_.files();
 }
 

@@ -34,6 +34,8 @@ class CgStage final : public Stage, public Output {
   CgAccumulator& accumulator() { return accumulator_; }
   CgWriters& writers() { return writers_; }
   void writeFrames(const std::vector<CgFrame>& frames);
+  // After the last sample: the frames still open, then what is written at the end (the plots).
+  void finish();
 
  private:
   SnapshotSchedule schedule_;

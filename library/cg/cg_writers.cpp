@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cg/cg_profile_plots.hpp"
 #include "core/diagnostics.hpp"
 #include "core/text.hpp"
 #include "io/binary_stream.hpp"
@@ -44,6 +45,7 @@ std::vector<std::string> CgWriters::fileNames() const {
   if (settings_.hdf5) names.push_back(settings_.file + ".h5");
   if (settings_.vtk) names.push_back(settings_.file + "_*.vti"), names.push_back(settings_.file + ".pvd");
   if (settings_.csv) names.push_back(settings_.file + ".csv");
+  if (settings_.png) names.push_back(cgProfilePlotPattern(settings_));
   return names;
 }
 
@@ -52,6 +54,7 @@ std::vector<std::filesystem::path> CgWriters::files() const {
   if (settings_.hdf5) files.push_back(folder_ / (settings_.file + ".h5"));
   if (settings_.vtk) files.push_back(folder_ / (settings_.file + ".pvd"));
   if (settings_.csv) files.push_back(folder_ / (settings_.file + ".csv"));
+  files.insert(files.end(), plots_.begin(), plots_.end());
   return files;
 }
 
@@ -96,6 +99,12 @@ void CgWriters::write(const CgFrame& frame, const CgKernel& kernel) {
   if (settings_.hdf5) writeHdf5(frame, kernel);
   if (settings_.vtk) writeVti(frame);
   if (settings_.csv) writeCsv(frame);
+  if (settings_.png) lastFrame_ = frame;
+}
+
+void CgWriters::close() {
+  if (lastFrame_) plots_ = writeCgProfilePlots(folder_, settings_, grid_, *lastFrame_);
+  lastFrame_.reset();
 }
 
 void CgWriters::writeHdf5(const CgFrame& frame, const CgKernel& kernel) const {

@@ -1,7 +1,8 @@
 #pragma once
 // Where a coarse-graining stage's frames go: one HDF5 file with every frame (FILE.h5), a VTK image-data
-// series for ParaView (FILE_NNNNNN.vti, FILE.pvd), and a CSV table of profiles (FILE.csv). The layouts are
-// in docs/coarse-graining.md. A frame is written whole when it is complete; after a restart the files are cut
+// series for ParaView (FILE_NNNNNN.vti, FILE.pvd), a CSV table of profiles (FILE.csv) and PNG plots of the
+// last frame's profiles (cg_profile_plots.hpp), written when the stage closes. The layouts are in
+// docs/coarse-graining.md. A frame is written whole when it is complete; after a restart the files are cut
 // back to the frames the checkpoint had written.
 #include <filesystem>
 #include <optional>
@@ -22,6 +23,8 @@ class CgWriters {
   std::vector<std::string> fileNames() const;
   void open(const std::filesystem::path& folder);
   void write(const CgFrame& frame, const CgKernel& kernel);
+  // After the last frame: the plots of it (format png), if this process wrote one.
+  void close();
   std::vector<std::filesystem::path> files() const;  // the ones a user opens
   void saveState(BinaryWriter& out) const;
   // `frames`: how many the checkpoint had written (the accumulator's count); later ones are removed.
@@ -37,6 +40,8 @@ class CgWriters {
   std::filesystem::path folder_;
   std::optional<PvdSeries> pvd_;
   std::uint64_t csvBytes_ = 0;
+  std::optional<CgFrame> lastFrame_;  // format png
+  std::vector<std::filesystem::path> plots_;
 };
 
 // The name of a field's values in files: "density", or "density_small" for a species' own.

@@ -13,13 +13,20 @@
 namespace dpm {
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& target) {
-  return target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  std::string name = ".";
+  name += target.filename().string();  // appended, not concatenated: GCC 12's -Wrestrict misfires on '+' here
+  name += ".tmp" + std::to_string(::getpid());
+  return target.parent_path() / name;
 }
 
 void commitFile(const std::filesystem::path& temporary, const std::filesystem::path& target) {
   std::error_code ec;
   std::filesystem::rename(temporary, target, ec);
-  if (ec) throw RunError("cannot write '" + target.string() + "': " + ec.message());
+  if (ec) {
+    std::error_code ignored;  // a failed write leaves nothing behind
+    std::filesystem::remove(temporary, ignored);
+    throw RunError("cannot write '" + target.string() + "': " + ec.message());
+  }
 }
 
 void writeFileAtomically(const std::filesystem::path& target, const std::string& content) {
@@ -28,7 +35,12 @@ void writeFileAtomically(const std::filesystem::path& target, const std::string&
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << content;
     out.flush();
-    if (!out) throw RunError("cannot write '" + temporary.string() + "' (disk full or no permission?)");
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw RunError("cannot write '" + target.string() + "' (through '" + temporary.filename().string() +
+                     "': disk full, no permission or no such folder?)");
+    }
   }
   commitFile(temporary, target);
 }

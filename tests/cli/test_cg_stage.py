@@ -6,7 +6,8 @@ sampled on the same schedule. Checked against values computed here from particle
 dpmapp field): the depth profile's density integrates to the total mass; averaged over the whole box the density is
 M/V and the contact stress is the virial sum l f / V of the snapshot's contacts; `dpmapp cg --from` on the run's
 snapshots gives the same files as the in-line stages, byte for byte; a run stopped and resumed gives the same
-files as one that ran through; a field that needs contacts on snapshots without them is a clear error.
+files as one that ran through (the PNG plots too); a field that needs contacts on snapshots without them is a
+clear error.
 Usage: test_cg_stage.py <path to dpmapp>
 """
 import pathlib
@@ -14,6 +15,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+import zlib
 
 import h5py
 import numpy as np
@@ -46,7 +48,7 @@ stages:
      interval: 0.005 s, fields: [density, velocity, stress, interaction_force]}}
   - {{type: cg, file: box, average: xyz, mode: instantaneous, interval: 0.005 s, fields: [density, contact_stress]}}
   - {{type: cg, file: mean, average: xy, points: [24], width_in_diameters: 1, start: 0.02 s, interval: 0.005 s,
-     fields: [volume_fraction, stress, shear_rate]}}
+     fields: [volume_fraction, stress, shear_rate], formats: [hdf5, csv, png]}}
 """
 
 BOX_VOLUME = 0.012 * 0.012 * 0.024
@@ -62,6 +64,31 @@ def run(args, cwd, expect=0):
 def frames(path):
     with h5py.File(path, "r") as f:
         return {name: {k: g[k][()] for k in g} for name, g in f["frames"].items()}
+
+
+PLOTS = ("mean_volume_fraction.png", "mean_stress.png", "mean_shear_rate.png")
+
+
+def read_png(path):
+    """(width, height, rows of RGB bytes) of an 8-bit RGB PNG without filters, as the plots are written."""
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", path
+    at, idat, size = 8, b"", None
+    while at < len(data):
+        length = int.from_bytes(data[at:at + 4], "big")
+        kind, body = data[at + 4:at + 8], data[at + 8:at + 8 + length]
+        assert zlib.crc32(kind + body) == int.from_bytes(data[at + 8 + length:at + 12 + length], "big"), kind
+        if kind == b"IHDR":
+            size = (int.from_bytes(body[0:4], "big"), int.from_bytes(body[4:8], "big"))
+            assert body[8:10] == b"\x08\x02", "8-bit RGB"
+        elif kind == b"IDAT":
+            idat += body
+        at += 12 + length
+    raw = zlib.decompress(idat)
+    width, height = size
+    stride = 3 * width + 1
+    assert len(raw) == stride * height
+    return width, height, [raw[r * stride + 1:(r + 1) * stride] for r in range(height)]
 
 
 class CgStage(unittest.TestCase):
@@ -125,10 +152,21 @@ class CgStage(unittest.TestCase):
                 if k == len(self.snapshots()) - 1:  # settled: the floor carries the weight (positive pressure)
                     self.assertGreater(stress[2, 2], 0)
 
+    def test_profile_plots_are_pngs_with_lines(self):
+        # Each field of the png stage is a valid 800 x 500 PNG; the stress plot draws six components, each in its
+        # own colour: at least six distinct colours that are neither grey (axes, grid, text) nor white.
+        for name in PLOTS:
+            width, height, rows = read_png(self.whole / name)
+            self.assertEqual((width, height), (800, 500), name)
+        _, _, rows = read_png(self.whole / "mean_stress.png")
+        colours = {bytes(row[k:k + 3]) for row in rows for k in range(0, len(row), 3)}
+        coloured = {c for c in colours if max(c) - min(c) > 60}
+        self.assertGreaterEqual(len(coloured), 6)
+
     def test_from_snapshots_equals_in_line(self):
         run(["cg", "layer.yaml", "--from", "whole"], self.dir)
         post = self.whole / "cg_from_snapshots"
-        for name in ("profile.csv", "box.csv", "mean.csv"):
+        for name in ("profile.csv", "box.csv", "mean.csv") + PLOTS:
             self.assertEqual((self.whole / name).read_bytes(), (post / name).read_bytes(), name)
         for name in ("profile.h5", "box.h5", "mean.h5"):
             a, b = frames(self.whole / name), frames(post / name)
@@ -143,7 +181,7 @@ class CgStage(unittest.TestCase):
     def test_stopped_and_resumed_run_gives_the_same_fields(self):
         run(["run", "layer.yaml", "-o", "stopped", "--steps", "300"], self.dir)
         run(["resume", "stopped"], self.dir)
-        for name in ("profile.csv", "box.csv", "mean.csv"):
+        for name in ("profile.csv", "box.csv", "mean.csv") + PLOTS:
             self.assertEqual((self.whole / name).read_bytes(), (self.dir / "stopped" / name).read_bytes(), name)
         a, b = frames(self.whole / "mean.h5"), frames(self.dir / "stopped" / "mean.h5")
         self.assertEqual(len(a), 1)
