@@ -1,6 +1,6 @@
-# Chute flow: a layer of about 1,400 glass beads (2 mm, ~10 d deep) flowing down a rough incline at 30 degrees,
-# periodic in x (downhill) and y (across): a piece of an endless chute. The slope is in gravity, tilted by 30
-# degrees: g = 9.81 (sin 30, 0, -cos 30) m/s^2; the base is the plane z = 0, x runs downhill.
+# Chute flow: a layer of about 1,400 glass beads (2 mm, ~10 d deep) flowing steadily down a rough incline at 26
+# degrees, periodic in x (downhill) and y (across): a piece of an endless chute. The slope is in gravity, tilted
+# by 26 degrees: g = 9.81 (sin 26, 0, -cos 26) m/s^2; the base is the plane z = 0, x runs downhill.
 # The base is rough: a random monolayer of fixed glass beads of the same size glued to the floor (a rough_base
 # of held particles, docs/held-particles.md; random sequential placement at a coverage of 0.5, on a plane wall
 # at z = 0 that catches what sinks into its holes). A flat base alone would let the layer slide on it rather
@@ -9,24 +9,28 @@
 # Physics: between the angle at which such a layer stops and the one at which it accelerates without bound,
 # a layer on a rough base reaches a steady flow with Bagnold's velocity profile u(z) ~ H^(3/2) - (H - z)^(3/2)
 # (Silbert et al. 2001, Phys. Rev. E 64, 051302; Pouliquen 1999). Hertz + Mindlin, friction 0.5, restitution
-# 0.6. Measured on this base (0.6 s runs): at 24 and at 27 degrees the layer comes to rest (kinetic energy
-# ~1e-10 J); at 30 it flows, still speeding up at 0.3 s (translational energy 4e-4 J, a mean speed of
-# ~0.2 m/s). The steady range of this base lies near 28-30 degrees. E is softened to 1 MPa, ten times softer than the other examples: the pressure at the base, 270 Pa,
+# 0.6. A layer at rest starts only above the angle at which a flowing one stops (Pouliquen 1999): measured on
+# this base, from rest, 10 d deep, at 24-27 degrees it comes to rest and at 28-30 it flows (still speeding up
+# after 2.5 s at 28); 20 d deep, it stops at 26 and at 25-28 keeps speeding up for 4 s (a deeper layer is
+# faster and takes longer to settle into its steady state, ~H^2). So the lattice starts with a plug velocity of
+# 0.3 m/s downhill: at 26 degrees, 10 d deep, the layer is steady from ~1.6 s on (translational energy
+# 1.5e-3 J, +-5%), with a surface speed of 0.70 m/s and a volume fraction of 0.545 in the bulk.
+# E is softened to 1 MPa, ten times softer than the other examples: the pressure at the base, 270 Pa,
 # gives overlaps (rho g H / E)^(2/3) ~ 0.4% of d, and the angle of repose and the hopper's rate are the same
 # at 1 MPa as at 10 MPa (docs/stiffness-guide.md): 2.5 times fewer steps buy a longer flow.
 #
-# Size and cost: 1,400 beads on 81 base beads, 0.3 s, ~30,000 steps: 17 s on one core here (2.7 million
-# particle-steps/s). 0.3 s is the start
-# of the flow: the layer settles and starts to move (energy.csv: translational_energy). A steady state needs
-# several seconds and, for a clean Bagnold profile, a wider and longer cell (e.g. 40 d x 20 d x 20 d, ~14,000
-# beads, 10 s): 10 times the beads and 33 times the steps, ~1.6 hours here. To carry this run on: a copy with a later
-# end_time, run with `dpmapp run longer.yaml --restart <run>/checkpoints/<checkpoint>`, or
-# `dpmapp run cases/chute.yaml --set simulation.end_time=3s`.
+# The cg stage 'profile' gives the depth profiles of the steady flow (docs/coarse-graining.md), averaged over x, y
+# and the last 2 s; validation/checks/chute_flow.py checks them against the momentum balance, tan(theta) and
+# Bagnold's profile, and studies the kernel's width.
+#
+# Size and cost: 1,400 beads on 81 base beads, 4 s, 406,000 steps: about 100 s on one core here (6 million
+# particle-steps/s). A cleaner Bagnold profile needs a deeper layer (a wider and longer cell, e.g. 40 d x 20 d x
+# 20 d, ~14,000 beads, and ~10 s to become steady): 10 times the beads and 2.5 times the steps, ~1 h here.
 simulation:
   name: chute
-  end_time: 0.3 s
+  end_time: 4 s
   domain: {min: [0, 0, 0], max: [0.032, 0.016, 0.08]}
-  gravity: [4.905, 0, -8.496]
+  gravity: [4.30042, 0, -8.81717]    # 9.81 m/s^2 at 26 degrees
   seed: 11
 
 species:
@@ -54,14 +58,15 @@ particles:
     surface: {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
     coverage: 0.5
   # An FCC lattice of whole cells of side 3.2 mm (spacing 3.2 mm / sqrt 2 = 1.13 d) filling the period, 10 x 5
-  # cells in x and y, so it continues across the periodic faces; 7 cells high. It settles on the base in
-  # ~0.05 s while it starts to flow.
+  # cells in x and y, so it continues across the periodic faces; 7 cells high, moving downhill at 0.3 m/s. It
+  # settles on the base in ~0.05 s while it flows.
   - type: lattice
     species: [glass]
     arrangement: fcc
     spacing: 2.2627 mm
     radius: {type: uniform, min: 0.95 mm, max: 1.05 mm}
     region: {min: [0, 0, 0.0023], max: [0.032, 0.016, 0.0247]}
+    velocity: [0.3, 0, 0]
     random_velocity: 0.05 m/s
 
 motions:
@@ -76,21 +81,24 @@ boundaries:
 
 outputs:
   - type: vtk
-    interval: 0.02 s
+    interval: 0.1 s
   - type: energy_series
     interval: 0.01 s
 
 stages:
   - type: final_state
-  # Depth profiles of the flow (docs/coarse-graining.md): averaged over the periodic x and y and over the samples
-  # of the last 0.1 s, every 5 ms; Lucy kernel one mean diameter wide. chute_output/profile.csv and profile.h5.
+  # Depth profiles of the steady flow (docs/coarse-graining.md): averaged over the periodic x and y and over the
+  # samples of the last 2 s, every 2 ms; a Gaussian half a mean diameter wide (the fields do not depend on the
+  # width from 0.1 d to 1.4 d here: validation/checks/chute_flow.py). chute_output/profile.csv, profile.h5, and a
+  # plot of each field, profile_<field>.png.
   - type: cg
     file: profile
     average: xy
-    points: [60]
+    points: [150]
     max: [0.032, 0.016, 0.03]
-    kernel: lucy
-    width_in_diameters: 1
-    start: 0.2 s
-    interval: 0.005 s
-    fields: [volume_fraction, density, velocity, stress, stress_ratio, shear_rate, interaction_force]
+    kernel: gaussian
+    width_in_diameters: 0.5
+    start: 2 s
+    interval: 0.002 s
+    fields: [volume_fraction, density, velocity, stress, stress_ratio, shear_rate, granular_temperature, interaction_force]
+    formats: [hdf5, csv, png]

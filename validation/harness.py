@@ -97,6 +97,12 @@ class Context:
         self.results.append((quantity, measured, expected, tol, passed, source))
         return passed
 
+    def expect_at_least(self, quantity, measured, minimum, source=""):
+        """Records measured >= minimum (a bound, not a value with a tolerance)."""
+        passed = math.isfinite(measured) and measured >= minimum
+        self.results.append((quantity, measured, minimum, f">= {minimum:g}", passed, source))
+        return passed
+
     def new_figure(self, rows=1, cols=1, size=(6.4, 4.2)):
         import matplotlib
         matplotlib.use("Agg")
