@@ -16,6 +16,7 @@ namespace {
 constexpr double kFallbackBudgetBytes = 4e9;
 
 CgGrid gridOf(const CgSettings& s) {
+  if (s.coordinates == CgCoordinates::Cylindrical) return cgCylindricalGrid(s);
   std::vector<CgAxis> axes;
   for (std::size_t k = 0; k < s.resolved.size(); ++k) {
     const int a = s.resolved[k];
@@ -42,6 +43,8 @@ std::vector<const CgFieldInfo*> fieldsOf(const CgSettings& s) {
 CgAccumulator::CgAccumulator(CgSettings settings)
     : settings_(std::move(settings)),
       grid_(gridOf(settings_)),
+      cylinder_(settings_.coordinates == CgCoordinates::Cylindrical ? std::optional<CgCylinder>(settings_)
+                                                                      : std::nullopt),
       layout_(sumsOf(fieldsOf(settings_)), static_cast<int>(settings_.speciesNames.size())),
       fields_(fieldsOf(settings_)) {
   groups_.push_back({"", settings_.hasSpecies});
@@ -91,13 +94,27 @@ void CgAccumulator::setKernel(const CgSnapshot& first) {
                                                   "its first sample (t = " + formatNumber(first.time) + " s) has none");
     width = settings_.widthInDiameters * sum / static_cast<double>(n);
   }
+  makeKernel(width);
+}
+
+// The kernel of a width (and the cylinder's ring samples, which follow its reach). A periodic resolved axis must be
+// longer than the reach.
+void CgAccumulator::makeKernel(double width) {
   const double cutoff = settings_.kernel == CgKernelType::Gaussian ? settings_.cutoffInWidths * width : width;
   for (const CgAxis& a : grid_.axes())
     if (a.periodic && cutoff > a.period)
       throw RunError(settings_.widthWhere.str() + ": the kernel reaches " + formatNumber(cutoff) + " m, more than the "
-                     "periodic length along " + std::string(1, char('x' + a.axis)) + " (" + formatNumber(a.period) +
+                     "periodic length along " + cgAxisName(settings_, a.axis) + " (" + formatNumber(a.period) +
                      " m): a particle would meet its own images; use a smaller width");
-  kernel_.emplace(settings_.kernel, width, cutoff, grid_.dims());
+  kernel_.emplace(settings_.kernel, width, cutoff, kernelDims());
+  if (cylinder_) cylinder_->setReach(cutoff);
+}
+
+void CgAccumulator::accumulate(const CgSnapshot& snapshot, const CgGroup& group, std::vector<double>& sums) {
+  if (cylinder_)
+    accumulateCgCylindrical(snapshot, group, *cylinder_, grid_, *kernel_, layout_, sums);
+  else
+    accumulateCg(snapshot, group, grid_, *kernel_, layout_, sums);
 }
 
 CgAccumulator::OpenFrame& CgAccumulator::openFrame(long index) {
@@ -129,7 +146,7 @@ std::vector<CgFrame> CgAccumulator::add(const CgSnapshot& snapshot) {
                           : 0;
   if (!open_.empty() && open_.front().index != window) done.push_back(closeFrame(open_.front())), open_.clear();
   OpenFrame& frame = open_.empty() ? openFrame(window) : open_.front();
-  for (std::size_t g = 0; g < groups_.size(); ++g) accumulateCg(snapshot, groups_[g], grid_, *kernel_, layout_, frame.sums[g]);
+  for (std::size_t g = 0; g < groups_.size(); ++g) accumulate(snapshot, groups_[g], frame.sums[g]);
   addToFrame(frame, 1.0, snapshot.time);
   if (settings_.mode == CgTimeMode::Instantaneous) done.push_back(closeFrame(frame)), open_.clear();
   return done;
@@ -146,7 +163,7 @@ void CgAccumulator::addSmoothed(const CgSnapshot& snapshot, std::vector<CgFrame>
   }
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     std::fill(sampleSums_[g].begin(), sampleSums_[g].end(), 0.0);
-    accumulateCg(snapshot, groups_[g], grid_, *kernel_, layout_, sampleSums_[g]);
+    accumulate(snapshot, groups_[g], sampleSums_[g]);
   }
   const long first = std::max(0L, static_cast<long>(std::ceil((t - reach - settings_.start) / settings_.frameInterval)));
   for (long k = first; frameTime(k) <= t + reach && frameTime(k) <= settings_.end; ++k) {
@@ -180,7 +197,10 @@ CgFrame CgAccumulator::closeFrame(OpenFrame& open) {
   const int speciesCount = static_cast<int>(settings_.speciesNames.size());
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     std::vector<double>& sums = open.sums[g];
-    for (double& v : sums) v *= scale;
+    if (cylinder_)
+      cylinder_->finishSums(layout_, sums, open.weight);
+    else
+      for (double& v : sums) v *= scale;
     for (const CgFieldInfo* f : fields_) {
       CgFieldValues values{groups_[g].name, f, f->components < 0 ? speciesCount : f->components,
                            deriveCgField(*f, sums, layout_, grid_.points(), speciesCount)};
@@ -212,9 +232,7 @@ void CgAccumulator::restoreState(BinaryReader& in) {
   framesDone_ = in.getCount(kMaxSnapshots, "coarse-graining frames");
   if (hasKernel && !(std::isfinite(width) && width > 0)) in.fail("the kernel width is not a length");
   kernel_.reset();
-  if (hasKernel)
-    kernel_.emplace(settings_.kernel, width,
-                    settings_.kernel == CgKernelType::Gaussian ? settings_.cutoffInWidths * width : width, grid_.dims());
+  if (hasKernel) makeKernel(width);
   open_.clear();
   const std::uint64_t openCount = in.getCount(maxOpenFrames(), "open coarse-graining frames");
   for (std::uint64_t n = 0; n < openCount; ++n) {

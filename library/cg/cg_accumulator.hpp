@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cg/cg_cylinder.hpp"
 #include "cg/cg_fields.hpp"
 #include "cg/cg_grid.hpp"
 #include "cg/cg_kernel.hpp"
@@ -66,6 +67,9 @@ class CgAccumulator {
     std::vector<std::vector<double>> sums;
   };
   void setKernel(const CgSnapshot& first);
+  void makeKernel(double width);
+  int kernelDims() const { return cylinder_ ? cylinder_->kernelDims() : grid_.dims(); }
+  void accumulate(const CgSnapshot& snapshot, const CgGroup& group, std::vector<double>& sums);
   OpenFrame& openFrame(long index);
   void addToFrame(OpenFrame& frame, double weight, double time);
   void addSmoothed(const CgSnapshot& snapshot, std::vector<CgFrame>& done);
@@ -77,6 +81,7 @@ class CgAccumulator {
 
   CgSettings settings_;
   CgGrid grid_;
+  std::optional<CgCylinder> cylinder_;
   CgLayout layout_;
   std::vector<const CgFieldInfo*> fields_;
   std::vector<CgGroup> groups_;

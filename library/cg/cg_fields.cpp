@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "cg/cg_terms.hpp"
+
 namespace dpm {
 namespace {
 
@@ -163,12 +165,9 @@ CgLayout::CgLayout(const std::vector<CgSum>& sums, int speciesCount) {
     }
 }
 
-namespace {
+double cgSphereVolume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
-double sphereVolume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
-
-// Per particle, the sum of n (x) n over its contacts (each contact counted at both of its ends in the group).
-std::vector<double> contactDirections(const CgSnapshot& snap, const std::vector<char>& in) {
+std::vector<double> cgContactDirections(const CgSnapshot& snap, const std::vector<char>& in) {
   std::vector<double> nn(9 * snap.size(), 0.0);
   for (const CgContact& c : snap.contacts)
     for (const long end : {c.first, c.second}) {
@@ -180,8 +179,6 @@ std::vector<double> contactDirections(const CgSnapshot& snap, const std::vector<
   return nn;
 }
 
-}  // namespace
-
 void accumulateCg(const CgSnapshot& snap, const CgGroup& group, const CgGrid& grid, const CgKernel& kernel,
                   const CgLayout& layout, std::vector<double>& sums) {
   const int stride = layout.stride();
@@ -190,53 +187,30 @@ void accumulateCg(const CgSnapshot& snap, const CgGroup& group, const CgGrid& gr
   for (std::size_t i = 0; i < snap.size(); ++i)
     in[i] = !snap.held[i] && group.hasSpecies[static_cast<std::size_t>(snap.species[i])] &&
             grid.inAveragedRange(snap.position[i]);
-  const int oN = layout.offset(S::Number), oM = layout.offset(S::Mass), oV = layout.offset(S::Volume);
-  const int oJ = layout.offset(S::Momentum), oF = layout.offset(S::MomentumFlux);
-  const int oGM = layout.offset(S::MassGradient), oGJ = layout.offset(S::MomentumGradient);
-  const int oD = layout.offset(S::DiameterMoments), oSV = layout.offset(S::SpeciesVolume);
-  const int oFab = layout.offset(S::Fabric);
-  const bool gradient = oGM >= 0 || oGJ >= 0;
-  const std::vector<double> directions = oFab >= 0 ? contactDirections(snap, in) : std::vector<double>{};
+  const CgOffsets o(layout);
+  const bool gradient = o.gradient();
+  const std::vector<double> directions = o.fabric >= 0 ? cgContactDirections(snap, in) : std::vector<double>{};
   int axisOf[3] = {0, 0, 0};
   for (int k = 0; k < grid.dims(); ++k) axisOf[k] = grid.axes()[static_cast<std::size_t>(k)].axis;
 
   for (std::size_t i = 0; i < snap.size(); ++i) {
     if (!in[i]) continue;
-    const double m = snap.mass[i], dia = 2 * snap.radius[i], volume = sphereVolume(snap.radius[i]);
-    const double powers[4] = {dia, dia * dia, dia * dia * dia, dia * dia * dia * dia};
+    const double dia = 2 * snap.radius[i];
     const Vec3& v = snap.velocity[i];
+    const CgParticleTerms terms{snap.mass[i], cgSphereVolume(snap.radius[i]),
+                                {dia, dia * dia, dia * dia * dia, dia * dia * dia * dia}, snap.species[i],
+                                {v[0], v[1], v[2]}, o.fabric >= 0 ? directions.data() + 9 * i : nullptr};
     grid.forEachNear(snap.position[i], reach, [&](long point, const double* d, double r2) {
       const double phi = kernel.value(r2);
       double* s = sums.data() + point * stride;
-      if (phi != 0) {
-        if (oN >= 0) s[oN] += phi;
-        if (oM >= 0) s[oM] += m * phi;
-        if (oV >= 0) s[oV] += volume * phi;
-        if (oJ >= 0)
-          for (int a = 0; a < 3; ++a) s[oJ + a] += m * v[a] * phi;
-        if (oF >= 0)
-          for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) s[oF + 3 * a + b] += m * v[a] * v[b] * phi;
-        if (oD >= 0)
-          for (int k = 0; k < 4; ++k) s[oD + k] += phi * powers[k];
-        if (oSV >= 0) s[oSV + snap.species[i]] += volume * phi;
-        if (oFab >= 0)
-          for (int a = 0; a < 9; ++a) s[oFab + a] += volume * directions[9 * i + a] * phi;
-      }
+      if (phi != 0) addCgValue(s, o, terms, phi);
       if (gradient) {
         const double g = kernel.gradientOverR(r2);
         if (g == 0) return;
-        for (int k = 0; k < grid.dims(); ++k) {
-          const int b = axisOf[k];
-          const double dphi = g * d[k];  // d/dx_b of phi(x - x_i) at the point x
-          if (oGM >= 0) s[oGM + b] += m * dphi;
-          if (oGJ >= 0)
-            for (int a = 0; a < 3; ++a) s[oGJ + 3 * a + b] += m * v[a] * dphi;
-        }
+        for (int k = 0; k < grid.dims(); ++k) addCgGradient(s, o, terms, axisOf[k], g * d[k]);  // d/dx_b of phi(x - x_i)
       }
     });
   }
-
   const int oC = layout.offset(S::ContactStress), oB = layout.offset(S::BoundaryForce);
   if (oC < 0 && oB < 0) return;
   for (const CgContact& c : snap.contacts) {

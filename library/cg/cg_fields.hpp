@@ -18,6 +18,8 @@
 
 namespace dpm {
 
+class CgCylinder;
+
 // The additive sums; each stage keeps only those its fields need.
 enum class CgSum { Number, Mass, Volume, Momentum, MomentumFlux, ContactStress, BoundaryForce, MassGradient,
                    MomentumGradient, Fabric, DiameterMoments, SpeciesVolume, Count };
@@ -65,6 +67,11 @@ struct CgGroup {
 // Adds one snapshot's sums at every grid point to `sums` (points x stride doubles).
 void accumulateCg(const CgSnapshot& snapshot, const CgGroup& group, const CgGrid& grid, const CgKernel& kernel,
                   const CgLayout& layout, std::vector<double>& sums);
+// The same on a cylindrical stage's grid (cg_cylinder.hpp, cg_cylindrical_sums.cpp): `grid` is its (r, theta, z)
+// grid; the sums are divided and rotated by CgCylinder::finishSums when a frame closes.
+void accumulateCgCylindrical(const CgSnapshot& snapshot, const CgGroup& group, const CgCylinder& cylinder,
+                             const CgGrid& grid, const CgKernel& kernel, const CgLayout& layout,
+                             std::vector<double>& sums);
 
 // A derived field's values, points x components, from summed densities that are already averaged in time
 // and divided by the averaged extent.

@@ -9,8 +9,6 @@
 namespace dpm {
 namespace {
 
-const char* const kAxisNames[3] = {"x", "y", "z"};
-
 // The components drawn: a tensor's symmetric part's six (the other three repeat them, or nearly), all others.
 std::vector<int> componentsDrawn(const CgFieldValues& f) {
   if (f.components == 9) return {0, 4, 8, 1, 2, 5};
@@ -24,9 +22,10 @@ LinePlot plotOf(const CgSettings& settings, const CgGrid& grid, const CgFrame& f
   LinePlot plot;
   plot.title = settings.file + ": " + cgValueName(f) + ", t = " + formatNumber(frame.time) + " s (" +
                std::to_string(frame.samples) + (frame.samples == 1 ? " sample)" : " samples)");
-  plot.xLabel = std::string(kAxisNames[axis.axis]) + " (m)";
+  const bool angle = settings.coordinates == CgCoordinates::Cylindrical && axis.axis == 1;
+  plot.xLabel = std::string(cgAxisName(settings, axis.axis)) + (angle ? " (rad)" : " (m)");
   plot.yLabel = f.info->name + (f.info->unit.empty() || f.info->unit == "1" ? "" : " (" + f.info->unit + ")");
-  const auto names = cgComponentNames(f, settings.speciesNames);
+  const auto names = cgComponentNames(f, settings);
   for (int c : componentsDrawn(f)) {
     LineSeries line;
     line.label = names[static_cast<std::size_t>(c)].empty() ? f.info->name : names[static_cast<std::size_t>(c)];

@@ -16,7 +16,15 @@
 namespace dpm {
 namespace {
 
-const std::vector<std::string> kAverages = {"none", "x", "y", "z", "xy", "xz", "yz", "xyz"};
+const std::vector<std::string> kCartesianAverages = {"none", "x", "y", "z", "xy", "xz", "yz", "xyz"};
+const std::vector<std::string> kCylindricalAverages = {"none", "z", "theta", "theta_z", "r_theta", "r_theta_z"};
+
+std::vector<std::string> allAverages() {
+  std::vector<std::string> all = kCartesianAverages;
+  for (const auto& a : kCylindricalAverages)
+    if (std::find(all.begin(), all.end(), a) == all.end()) all.push_back(a);
+  return all;
+}
 
 std::vector<std::string> fieldNames() {
   std::vector<std::string> names;
@@ -45,10 +53,31 @@ void readSmoothing(const Params& p, CgSettings& s, Diagnostics& errors) {
                                                   "use at least " + formatNumber(s.timeWidth / 1000) + " s");
 }
 
+// The Cartesian grid: `resolved` from `average`, the corners from min/max (default: the domain's), inside the domain.
+void readCartesianGrid(const Params& p, const BuildContext& context, const std::string& average, CgSettings& s,
+                       Diagnostics& errors) {
+  for (int a = 0; a < 3; ++a)
+    if (average == "none" || average.find(static_cast<char>('x' + a)) == std::string::npos) s.resolved.push_back(a);
+  s.bounds.min = p.has("min") ? p.vector("min") : context.domain.min;
+  s.bounds.max = p.has("max") ? p.vector("max") : context.domain.max;
+  for (int a = 0; a < 3; ++a) {
+    if (s.bounds.max[a] <= s.bounds.min[a])
+      errors.error(p.whereOf("max"), "the grid's max must exceed its min along " + std::string(1, char('x' + a)));
+    else if (s.bounds.min[a] < context.domain.min[a] - 1e-12 * context.domain.size()[a] ||
+             s.bounds.max[a] > context.domain.max[a] + 1e-12 * context.domain.size()[a]) {
+      errors.error(p.whereOf(s.bounds.min[a] < context.domain.min[a] ? "min" : "max"), "the grid does not fit the domain along " + std::string(1, char('x' + a)) + ": [" +
+                                       formatNumber(s.bounds.min[a]) + ", " + formatNumber(s.bounds.max[a]) +
+                                       "] m against the domain's [" + formatNumber(context.domain.min[a]) + ", " +
+                                       formatNumber(context.domain.max[a]) + "] m");
+    }
+  }
+}
+
 }  // namespace
 
 void declareCgKeys(Spec& s) {
-  s.string("file", "base name of the stage's files in the run folder: FILE.h5, FILE_NNNNNN.vti with FILE.pvd, FILE.csv")
+  s.string("file", "base name of the stage's files in the run folder: FILE.h5, FILE_NNNNNN.vti (cylindrical: .vts) with "
+                   "FILE.pvd, FILE.csv")
       .byDefault("cg");
   s.choice("kernel", {"gaussian", "lucy", "heaviside"},
            "the coarse-graining function: gaussian (width = standard deviation, cut at 'cutoff' widths), lucy "
@@ -64,17 +93,26 @@ void declareCgKeys(Spec& s) {
   s.real("cutoff", Dimension::none(), "the Gaussian kernel's support radius, in widths (normalised over it)")
       .byDefault("3")
       .in(Range::atLeast(1));
-  s.choice("average", kAverages,
-           "the directions averaged over (their extent: the domain's, or min/max); the others are resolved on the grid")
+  s.choice("coordinates", {"cartesian", "cylindrical"},
+           "the grid's coordinates: cartesian (x, y, z) or cylindrical (r, theta, z about 'axis'; vectors and tensors "
+           "in the local basis e_r, e_theta, e_z)")
+      .byDefault("cartesian");
+  s.choice("average", allAverages(),
+           "the directions averaged over (their extent: the domain's, or min/max; cylindrical: the ranges); the others "
+           "are resolved on the grid. cartesian: none, x, y, z, xy, xz, yz, xyz; cylindrical: none (r-theta-z), z "
+           "(r-theta), theta (r-z), theta_z (r), r_theta (z), r_theta_z")
       .byDefault("none");
   s.reals("points", Dimension::none(),
-          "grid points along each resolved direction, in x, y, z order (e.g. [50] with average: xy); points sit at "
-          "the centres of equal cells")
+          "grid points along each resolved direction, in x, y, z order (cylindrical: r, theta, z), e.g. [50] with "
+          "average: xy; points sit at the centres of equal cells")
       .optional();
-  s.vector("min", Dimension::Length(), "lower corner of the grid and of the averaged range (default: the domain's)")
+  s.vector("min", Dimension::Length(), "cartesian: lower corner of the grid and of the averaged range (default: the "
+                                       "domain's; cylindrical grids take r_range, theta_range, z_range)")
       .optional();
-  s.vector("max", Dimension::Length(), "upper corner of the grid and of the averaged range (default: the domain's)")
+  s.vector("max", Dimension::Length(), "cartesian: upper corner of the grid and of the averaged range (default: the "
+                                       "domain's)")
       .optional();
+  declareCgCylinderKeys(s);
   s.references("species", "species", "the species coarse-grained (default: all); held particles never are (boundary)")
       .optional();
   s.boolean("per_species", "also every field of each species on its own (datasets under the species' name)")
@@ -105,7 +143,8 @@ void declareCgKeys(Spec& s) {
       .in(Range::positive());
   declareScheduleKeys(s, "samples", "end_time / 100");
   s.choices("formats", {"hdf5", "vtk", "csv", "png"},
-            "what is written: hdf5 (every frame, docs/coarse-graining.md), vtk (image data series for ParaView), csv "
+            "what is written: hdf5 (every frame, docs/coarse-graining.md), vtk (a series for ParaView: image data, or a "
+            "structured grid in cylindrical coordinates), csv "
             "(one resolved direction or none), png (one resolved direction: a plot of each field's profile in the last "
             "frame, FILE_<field>.png). Default: hdf5 and csv with at most one resolved direction, hdf5 and vtk "
             "otherwise")
@@ -129,33 +168,32 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
   s.cutoffInWidths = p.real("cutoff");
 
   const std::string& average = p.string("average");
-  for (int a = 0; a < 3; ++a)
-    if (average == "none" || average.find(static_cast<char>('x' + a)) == std::string::npos) s.resolved.push_back(a);
+  s.coordinates = p.string("coordinates") == "cylindrical" ? CgCoordinates::Cylindrical : CgCoordinates::Cartesian;
+  s.domain = context.domain;
+  s.periodic = context.topology.periodic;
+  const auto& averages = s.coordinates == CgCoordinates::Cylindrical ? kCylindricalAverages : kCartesianAverages;
+  const bool averageFits = std::find(averages.begin(), averages.end(), average) != averages.end();
+  if (s.coordinates == CgCoordinates::Cylindrical) {
+    readCgCylinderGeometry(p, context, average, s, errors);
+  } else {
+    refuseCgCylinderKeys(p, errors);
+    if (!averageFits)
+      errors.error(p.whereOf("average"), "average: " + average + " is for coordinates: cylindrical; cartesian "
+                                         "coordinates average over none, x, y, z, xy, xz, yz or xyz");
+    else
+      readCartesianGrid(p, context, average, s, errors);
+  }
   // Averaged over every direction, the kernel is the constant 1/V: it needs no width.
   if (!p.has("width") && !p.has("width_in_diameters")) {
     if (!s.resolved.empty())
       errors.error(p.where, "the kernel's width is missing: give 'width' (a length) or 'width_in_diameters'");
     s.width = 1;
   }
-  s.bounds.min = p.has("min") ? p.vector("min") : context.domain.min;
-  s.bounds.max = p.has("max") ? p.vector("max") : context.domain.max;
-  for (int a = 0; a < 3; ++a) {
-    if (s.bounds.max[a] <= s.bounds.min[a])
-      errors.error(p.whereOf("max"), "the grid's max must exceed its min along " + std::string(1, char('x' + a)));
-    else if (s.bounds.min[a] < context.domain.min[a] - 1e-12 * context.domain.size()[a] ||
-             s.bounds.max[a] > context.domain.max[a] + 1e-12 * context.domain.size()[a]) {
-      errors.error(p.whereOf(s.bounds.min[a] < context.domain.min[a] ? "min" : "max"), "the grid does not fit the domain along " + std::string(1, char('x' + a)) + ": [" +
-                                       formatNumber(s.bounds.min[a]) + ", " + formatNumber(s.bounds.max[a]) +
-                                       "] m against the domain's [" + formatNumber(context.domain.min[a]) + ", " +
-                                       formatNumber(context.domain.max[a]) + "] m");
-    }
-  }
-  s.domain = context.domain;
-  s.periodic = context.topology.periodic;
-  if (!s.resolved.empty() && !p.has("points"))
+  // With an average refused above, the point counts cannot be checked against it.
+  if (averageFits && !s.resolved.empty() && !p.has("points"))
     errors.error(p.where, "'points' is missing: give the grid points along " + std::to_string(s.resolved.size()) +
                               " resolved direction(s) (average: " + average + ")");
-  if (p.has("points")) {
+  if (averageFits && p.has("points")) {
     const auto& counts = p.reals("points");
     if (counts.size() != s.resolved.size())
       errors.error(p.whereOf("points"), "'points' has " + std::to_string(counts.size()) + " counts, and average: " +

@@ -12,10 +12,12 @@
 namespace dpm {
 
 class BuildContext;
+class Diagnostics;
 class Params;
 class Spec;
 
 enum class CgTimeMode { Instantaneous, Average, Smoothed };
+enum class CgCoordinates { Cartesian, Cylindrical };
 
 struct CgSettings {
   std::string file;  // base name of the stage's files in the run folder
@@ -23,9 +25,16 @@ struct CgSettings {
   double width = 0;             // m, when given as a length
   double widthInDiameters = 0;  // when given in mean particle diameters (of the first sample's particles)
   double cutoffInWidths = 3;    // the Gaussian's support, in widths
-  std::vector<int> resolved;    // axes 0..2 with grid points
+  CgCoordinates coordinates = CgCoordinates::Cartesian;
+  std::vector<int> resolved;    // axes 0..2 with grid points (cylindrical: 0 = r, 1 = theta, 2 = z)
   std::vector<long> points;     // per resolved axis
-  Box bounds;                   // the grid's extent (resolved) and the averaged range (the rest)
+  Box bounds;                   // the grid's extent (resolved) and the averaged range (the rest); cylindrical:
+                                // the [r, theta, z] ranges (m, rad, m)
+  // Cylindrical (cg_cylinder.hpp): z along axisDirection from axisPoint, theta from thetaZero towards
+  // axisDirection x thetaZero (unit vectors, thetaZero perpendicular to the axis).
+  Vec3 axisPoint = Vec3::Zero(), axisDirection = Vec3::UnitZ(), thetaZero = Vec3::UnitX();
+  bool axialPeriodic = false;         // the domain is periodic along the axis: z wraps with ...
+  double axialPeriod = 0, axialPeriodStart = 0;  // ... this period from this z
   Box domain;                   // the simulation's (periods and where they start)
   std::array<bool, 3> periodic{{false, false, false}};
   std::vector<char> hasSpecies;  // by species index
@@ -47,5 +56,16 @@ struct CgSettings {
 void declareCgKeys(Spec& s);
 // Reads and checks them; throws CaseError naming the key.
 CgSettings readCgSettings(const Params& p, const BuildContext& context);
+
+// The cylindrical keys (coordinates: cylindrical; cg_cylinder_settings.cpp).
+void declareCgCylinderKeys(Spec& s);
+// Sets the axis, `resolved` and `bounds` of a cylindrical stage; refuses the Cartesian grid's keys. `average`:
+// the key's value.
+void readCgCylinderGeometry(const Params& p, const BuildContext& context, const std::string& average, CgSettings& s,
+                            Diagnostics& errors);
+// Refuses the cylindrical keys in a Cartesian stage.
+void refuseCgCylinderKeys(const Params& p, Diagnostics& errors);
+// The names of a stage's axes: x, y, z or r, theta, z.
+const char* cgAxisName(const CgSettings& s, int axis);
 
 }  // namespace dpm

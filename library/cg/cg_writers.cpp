@@ -3,11 +3,15 @@
 #include <vtkDoubleArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStructuredGrid.h>
 #include <vtkXMLImageDataWriter.h>
+#include <vtkXMLStructuredGridWriter.h>
 
 #include <fstream>
 #include <sstream>
 
+#include "cg/cg_cylinder.hpp"
 #include "cg/cg_profile_plots.hpp"
 #include "core/diagnostics.hpp"
 #include "core/text.hpp"
@@ -21,20 +25,36 @@ namespace dpm {
 namespace {
 
 constexpr const char* kCgFormatName = "dpmapp-cg";
-const char* const kAxisNames[3] = {"x", "y", "z"};
+
+bool cylindrical(const CgSettings& s) { return s.coordinates == CgCoordinates::Cylindrical; }
+
+// The resolved and averaged directions' names: "xz" and "y"; cylindrical, comma-separated: "r,z" and "theta".
+std::pair<std::string, std::string> directionNames(const CgSettings& s) {
+  std::string resolved, averaged;
+  const std::string separator = cylindrical(s) ? "," : "";
+  for (int a = 0; a < 3; ++a) {
+    std::string& to = std::find(s.resolved.begin(), s.resolved.end(), a) != s.resolved.end() ? resolved : averaged;
+    to += (to.empty() ? "" : separator) + cgAxisName(s, a);
+  }
+  return {resolved, averaged};
+}
+
+std::vector<double> asVector(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
 std::string cgValueName(const CgFieldValues& f) { return f.group.empty() ? f.info->name : f.info->name + "_" + f.group; }
 
-std::vector<std::string> cgComponentNames(const CgFieldValues& f, const std::vector<std::string>& speciesNames) {
-  if (f.info->components < 0) return speciesNames;
+std::vector<std::string> cgComponentNames(const CgFieldValues& f, const CgSettings& settings) {
+  if (f.info->components < 0) return settings.speciesNames;
   if (f.components == 1) return {""};
-  if (f.components == 3) return {"x", "y", "z"};
   if (f.components == 4) return {"1", "2", "3", "4"};
   std::vector<std::string> names;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) names.push_back(std::string(kAxisNames[a]) + kAxisNames[b]);
+  for (int a = 0; a < 3; ++a) {
+    if (f.components == 3) names.push_back(cgAxisName(settings, a));
+    if (f.components == 9)
+      for (int b = 0; b < 3; ++b) names.push_back(std::string(cgAxisName(settings, a)) + cgAxisName(settings, b));
+  }
   return names;
 }
 
@@ -43,11 +63,13 @@ CgWriters::CgWriters(const CgSettings& settings, const CgGrid& grid) : settings_
 std::vector<std::string> CgWriters::fileNames() const {
   std::vector<std::string> names;
   if (settings_.hdf5) names.push_back(settings_.file + ".h5");
-  if (settings_.vtk) names.push_back(settings_.file + "_*.vti"), names.push_back(settings_.file + ".pvd");
+  if (settings_.vtk) names.push_back(settings_.file + "_*." + vtkExtension()), names.push_back(settings_.file + ".pvd");
   if (settings_.csv) names.push_back(settings_.file + ".csv");
   if (settings_.png) names.push_back(cgProfilePlotPattern(settings_));
   return names;
 }
+
+std::string CgWriters::vtkExtension() const { return cylindrical(settings_) ? "vts" : "vti"; }
 
 std::vector<std::filesystem::path> CgWriters::files() const {
   std::vector<std::filesystem::path> files;
@@ -67,24 +89,30 @@ void CgWriters::open(const std::filesystem::path& folder) {
     f.setAttribute(f.root(), "layout_version", std::int32_t{1});
     const char* kernels[] = {"gaussian", "lucy", "heaviside"};
     f.setAttribute(f.root(), "kernel", std::string(kernels[static_cast<int>(settings_.kernel)]));
-    f.setAttribute(f.root(), "mode", std::string(settings_.mode == CgTimeMode::Average ? "average" : "instantaneous"));
-    std::string resolved, averaged;
-    for (int a = 0; a < 3; ++a) {
-      const bool isResolved = std::find(settings_.resolved.begin(), settings_.resolved.end(), a) != settings_.resolved.end();
-      (isResolved ? resolved : averaged) += kAxisNames[a];
-    }
+    const char* modes[] = {"instantaneous", "average", "smoothed"};
+    f.setAttribute(f.root(), "mode", std::string(modes[static_cast<int>(settings_.mode)]));
+    f.setAttribute(f.root(), "coordinates", std::string(cylindrical(settings_) ? "cylindrical" : "cartesian"));
+    const auto [resolved, averaged] = directionNames(settings_);
     f.setAttribute(f.root(), "resolved", resolved);
     f.setAttribute(f.root(), "averaged", averaged);
     const H5Handle grid = f.createGroup(f.root(), "grid");
     for (const CgAxis& a : grid_.axes()) {
       std::vector<double> x(static_cast<std::size_t>(a.points));
       for (long k = 0; k < a.points; ++k) x[static_cast<std::size_t>(k)] = a.coordinate(k);
-      f.writeColumn(grid.get(), kAxisNames[a.axis], x, "m", "grid point coordinates (cell centres)");
+      const bool angle = cylindrical(settings_) && a.axis == 1;
+      f.writeColumn(grid.get(), cgAxisName(settings_, a.axis), x, angle ? "rad" : "m", "grid point coordinates (cell centres)");
     }
-    std::vector<double> lo = {settings_.bounds.min.x(), settings_.bounds.min.y(), settings_.bounds.min.z()};
-    std::vector<double> hi = {settings_.bounds.max.x(), settings_.bounds.max.y(), settings_.bounds.max.z()};
-    f.writeColumn(grid.get(), "min", lo, "m", "lower corner of the grid and the averaged range");
-    f.writeColumn(grid.get(), "max", hi, "m", "upper corner of the grid and the averaged range");
+    const std::string units = cylindrical(settings_) ? "m, rad, m" : "m";
+    const std::string what = cylindrical(settings_) ? " (r, theta, z)" : "";
+    f.writeColumn(grid.get(), "min", asVector(settings_.bounds.min), units, "lower corner of the grid and the averaged range" + what);
+    f.writeColumn(grid.get(), "max", asVector(settings_.bounds.max), units, "upper corner of the grid and the averaged range" + what);
+    if (cylindrical(settings_)) {
+      const CgCylinderFrame frame(settings_);
+      f.writeColumn(grid.get(), "axis_point", asVector(frame.point), "m", "a point of the axis, where z = 0 (x, y, z)");
+      f.writeColumn(grid.get(), "axis_direction", asVector(frame.axis), "1", "the axis' unit direction: z grows along it");
+      f.writeColumn(grid.get(), "theta_zero", asVector(frame.e1), "1", "the unit direction of theta = 0");
+      f.writeColumn(grid.get(), "theta_quarter", asVector(frame.e2), "1", "the unit direction of theta = 90 degrees: axis x theta_zero");
+    }
     f.createGroup(f.root(), "frames");
     f.flushAndClose();
   }
@@ -97,7 +125,8 @@ void CgWriters::open(const std::filesystem::path& folder) {
 
 void CgWriters::write(const CgFrame& frame, const CgKernel& kernel) {
   if (settings_.hdf5) writeHdf5(frame, kernel);
-  if (settings_.vtk) writeVti(frame);
+  if (settings_.vtk && cylindrical(settings_)) writeVts(frame);
+  if (settings_.vtk && !cylindrical(settings_)) writeVti(frame);
   if (settings_.csv) writeCsv(frame);
   if (settings_.png) lastFrame_ = frame;
 }
@@ -165,12 +194,69 @@ void CgWriters::writeVti(const CgFrame& frame) {
   pvd_->add(frame.time, name);
 }
 
+// A structured grid of the points' Cartesian positions (an averaged direction: one point in the middle of its
+// range); each field as it is (cylindrical components), and each vector and tensor also in Cartesian components
+// (<name>_cartesian), which ParaView's glyphs and filters expect.
+void CgWriters::writeVts(const CgFrame& frame) {
+  const CgCylinderFrame cylinder(settings_);
+  auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
+  int dims[3] = {1, 1, 1};
+  for (const CgAxis& a : grid_.axes()) dims[a.axis] = static_cast<int>(a.points);
+  grid->SetDimensions(dims);
+  const long points = grid_.points();
+  auto positions = vtkSmartPointer<vtkPoints>::New();
+  positions->SetDataTypeToDouble();
+  positions->SetNumberOfPoints(points);
+  std::vector<Eigen::Matrix3d> bases(static_cast<std::size_t>(points));  // rows e_r, e_theta, e_z
+  for (long k = 0; k < points; ++k) {
+    const Vec3 q = cgCylindricalPoint(settings_, grid_, k);
+    const Vec3 x = cylinder.position(q[0], q[1], q[2]);
+    positions->SetPoint(k, x.data());
+    Eigen::Matrix3d& b = bases[static_cast<std::size_t>(k)];
+    b.row(0) = (std::cos(q[1]) * cylinder.e1 + std::sin(q[1]) * cylinder.e2).transpose();
+    b.row(1) = (-std::sin(q[1]) * cylinder.e1 + std::cos(q[1]) * cylinder.e2).transpose();
+    b.row(2) = cylinder.axis.transpose();
+  }
+  grid->SetPoints(positions);
+  // VTK's points run i (r) fastest, then j (theta), then k (z): the grid's order.
+  for (const CgFieldValues& v : frame.fields) {
+    auto array = vtkSmartPointer<vtkDoubleArray>::New();
+    array->SetName(cgValueName(v).c_str());
+    array->SetNumberOfComponents(v.components);
+    array->SetNumberOfTuples(points);
+    for (long k = 0; k < points; ++k) array->SetTypedTuple(k, v.values.data() + k * v.components);
+    grid->GetPointData()->AddArray(array);
+    if (v.info->components != 3 && v.info->components != 9) continue;
+    auto cartesian = vtkSmartPointer<vtkDoubleArray>::New();
+    cartesian->SetName((cgValueName(v) + "_cartesian").c_str());
+    cartesian->SetNumberOfComponents(v.components);
+    cartesian->SetNumberOfTuples(points);
+    for (long k = 0; k < points; ++k) {
+      const Eigen::Matrix3d& b = bases[static_cast<std::size_t>(k)];
+      const double* local = v.values.data() + k * v.components;
+      double out[9];
+      if (v.components == 3) {
+        const Vec3 w = b.transpose() * Vec3(local[0], local[1], local[2]);
+        for (int a = 0; a < 3; ++a) out[a] = w[a];
+      } else {
+        const Eigen::Matrix3d t = b.transpose() * Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(local) * b;
+        for (int a = 0; a < 9; ++a) out[a] = t(a / 3, a % 3);
+      }
+      cartesian->SetTypedTuple(k, out);
+    }
+    grid->GetPointData()->AddArray(cartesian);
+  }
+  const std::string name = snapshotFileName(settings_.file, frame.number, "vts");
+  writeVtk<vtkXMLStructuredGridWriter>(folder_ / name, grid);
+  pvd_->add(frame.time, name);
+}
+
 std::string CgWriters::csvHeader(const CgFrame& frame) const {
   std::ostringstream out;
   out << "frame,time";
-  if (!grid_.axes().empty()) out << ',' << kAxisNames[grid_.axes()[0].axis];
+  if (!grid_.axes().empty()) out << ',' << cgAxisName(settings_, grid_.axes()[0].axis);
   for (const CgFieldValues& v : frame.fields)
-    for (const auto& c : cgComponentNames(v, settings_.speciesNames))
+    for (const auto& c : cgComponentNames(v, settings_))
       out << ',' << cgValueName(v) << (c.empty() ? "" : "_" + c);
   out << '\n';
   return out.str();
@@ -209,7 +295,7 @@ void CgWriters::resume(const std::filesystem::path& folder, BinaryReader& in, st
   if (settings_.vtk) {
     pvd_.emplace(folder_ / (settings_.file + ".pvd"));
     requireSeriesFiles(pvd_->file(), entries);
-    removeSnapshotsFrom(folder_, settings_.file, "vti", frames);
+    removeSnapshotsFrom(folder_, settings_.file, vtkExtension(), frames);
     pvd_->restore(entries);
   }
   if (settings_.hdf5) {

@@ -1,6 +1,6 @@
 #pragma once
 // Where a coarse-graining stage's frames go: one HDF5 file with every frame (FILE.h5), a VTK image-data
-// series for ParaView (FILE_NNNNNN.vti, FILE.pvd), a CSV table of profiles (FILE.csv) and PNG plots of the
+// series for ParaView (FILE_NNNNNN.vti, FILE.pvd; cylindrical: a structured grid, FILE_NNNNNN.vts), a CSV table of profiles (FILE.csv) and PNG plots of the
 // last frame's profiles (cg_profile_plots.hpp), written when the stage closes. The layouts are in
 // docs/coarse-graining.md. A frame is written whole when it is complete; after a restart the files are cut
 // back to the frames the checkpoint had written.
@@ -33,6 +33,8 @@ class CgWriters {
  private:
   void writeHdf5(const CgFrame& frame, const CgKernel& kernel) const;
   void writeVti(const CgFrame& frame);
+  void writeVts(const CgFrame& frame);
+  std::string vtkExtension() const;
   void writeCsv(const CgFrame& frame);
   std::string csvHeader(const CgFrame& frame) const;
   const CgSettings& settings_;
@@ -46,8 +48,8 @@ class CgWriters {
 
 // The name of a field's values in files: "density", or "density_small" for a species' own.
 std::string cgValueName(const CgFieldValues& f);
-// The names of a field's components: "" for one, "x" .. "z" for a vector, "xx" .. "zz" for a tensor, the species'
-// names for per-species fields.
-std::vector<std::string> cgComponentNames(const CgFieldValues& f, const std::vector<std::string>& speciesNames);
+// The names of a field's components: "" for one, "x" .. "z" for a vector, "xx" .. "zz" for a tensor (cylindrical:
+// "r", "theta", "z" and "rr", "rtheta", ...), the species' names for per-species fields.
+std::vector<std::string> cgComponentNames(const CgFieldValues& f, const CgSettings& settings);
 
 }  // namespace dpm

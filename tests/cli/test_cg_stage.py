@@ -8,8 +8,13 @@ M/V and the contact stress is the virial sum l f / V of the snapshot's contacts;
 snapshots gives the same files as the in-line stages, byte for byte; a run stopped and resumed gives the same
 files as one that ran through (the PNG plots too); a field that needs contacts on snapshots without them is a
 clear error.
+A short rotating drum (periodic along its axis) with cylindrical stages: r-z, r-theta-z (a VTK structured grid), the
+whole annulus and an r profile. The r-z density integrates to the mass of particles.h5 (the midpoint rule's axis
+term taken out), the annulus' is M/V, the structured grid's points and Cartesian components follow from the
+cylinder, and `dpmapp cg --from` and a stopped and resumed run give the same files.
 Usage: test_cg_stage.py <path to dpmapp>
 """
+import base64
 import pathlib
 import subprocess
 import sys
@@ -19,6 +24,7 @@ import zlib
 
 import h5py
 import numpy as np
+import re
 
 DPMAPP = pathlib.Path(sys.argv[1]).resolve()
 
@@ -202,6 +208,156 @@ class CgStage(unittest.TestCase):
         run(["run", "bare.yaml", "-o", "bare", "--set", "simulation.end_time=0.025s"], self.dir)
         p = run(["cg", "bare.yaml", "--from", "bare"], self.dir, expect=1)
         self.assertRegex(p.stderr, r"bare\.yaml:\d+:\d+: these fields need the contacts, and snapshot 0 of")
+
+
+DRUM = """simulation:
+  name: drum
+  end_time: 0.06 s
+  domain: {min: [-0.0125, 0, -0.0125], max: [0.0125, 0.006, 0.0125]}
+  gravity: [0, 0, -9.81]
+  seed: 5
+species:
+  - {name: glass, density: 2500}
+  - {name: steel, density: 7800}
+contact_laws:
+  - normal: {type: linear_spring_dashpot, restitution: 0.5, contact_duration: 2e-4 s}
+    tangential: {type: linear_coulomb, stiffness: 1000 N/m, friction: 0.5}
+walls:
+  - {type: cylinder, species: steel, point: [0, 0, 0], axis: [0, 1, 0], radius: 0.01, particles: inside,
+     angular_velocity: [0, 10, 0]}
+boundaries:
+  - {type: periodic, axis: y}
+particles:
+  - {type: lattice, species: glass, radius: {type: uniform, min: 0.45 mm, max: 0.55 mm}, spacing: 1.2 mm,
+     region: {min: [-0.0062, 0, -0.0076], max: [0.0062, 0.006, 0.0015]}, random_velocity: 0.05 m/s}
+outputs:
+  - {type: hdf5, interval: 0.01 s, contacts: true}
+checkpoint: {every_steps: 150}
+stages:
+  - {type: cg, file: rz, coordinates: cylindrical, axis: {point: [0, 0, 0], direction: [0, 1, 0]}, average: theta,
+     r_range: [0, 0.0125], points: [50, 24], kernel: lucy, width: 2 mm, mode: instantaneous, interval: 0.01 s,
+     fields: [density, velocity, stress, shear_rate]}
+  - {type: cg, file: slices, coordinates: cylindrical, axis: {point: [0, 0, 0], direction: [0, 1, 0]}, average: none,
+     r_range: [0, 0.0125], points: [25, 48, 12], kernel: lucy, width: 2 mm, mode: instantaneous, interval: 0.01 s,
+     fields: [density, velocity, contact_stress]}
+  - {type: cg, file: annulus, coordinates: cylindrical, axis: {point: [0, 0, 0], direction: [0, 1, 0]},
+     average: r_theta_z, r_range: [0, 0.01], mode: instantaneous, interval: 0.01 s, fields: [density, velocity]}
+  - {type: cg, file: profile, coordinates: cylindrical, axis: {point: [0, 0, 0], direction: [0, 1, 0]},
+     average: theta_z, r_range: [0, 0.0125], points: [50], kernel: lucy, width_in_diameters: 2, start: 0.03 s,
+     interval: 0.01 s, fields: [volume_fraction, velocity, shear_rate], formats: [hdf5, csv, png]}
+"""
+
+DRUM_FILES = ("profile.csv", "annulus.csv", "profile_volume_fraction.png", "profile_velocity.png",
+              "profile_shear_rate.png", "rz.pvd", "slices.pvd") + tuple(
+    f"{name}_{k:06d}.vts" for name in ("rz", "slices") for k in range(7))
+
+
+def read_vts(path):
+    """Points and point-data arrays of a VTK XML structured grid, appended base64 with zlib blocks (as VTK writes
+    them): {name: array (points x components)}, points (points x 3)."""
+    text = path.read_text()
+    data = text[text.index("<AppendedData"):]
+    data = data[data.index("_") + 1:]
+    def array(offset, components):
+        head = base64.b64decode(data[offset:offset + 16])  # UInt32: blocks, block size, last block size, ...
+        blocks = int.from_bytes(head[0:4], "little")
+        header_chars = 4 * -(-4 * (3 + blocks) // 3)
+        header = base64.b64decode(data[offset:offset + header_chars])
+        sizes = [int.from_bytes(header[4 * (3 + b):4 * (4 + b)], "little") for b in range(blocks)]
+        raw = base64.b64decode(data[offset + header_chars:offset + header_chars + 4 * -(-sum(sizes) // 3)])
+        out, at = b"", 0
+        for size in sizes:
+            out += zlib.decompress(raw[at:at + size])
+            at += size
+        return np.frombuffer(out, dtype="<f8").reshape(-1, components)
+    arrays = {}
+    for m in re.finditer(r'<DataArray type="Float64" Name="([^"]+)"(?: NumberOfComponents="(\d+)")? '
+                         r'format="appended"[^>]*offset="(\d+)"', text):
+        arrays[m.group(1)] = array(int(m.group(3)), int(m.group(2) or 1))
+    return arrays
+
+
+class CgCylindricalStage(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dir = pathlib.Path(cls.tmp.name)
+        (cls.dir / "drum.yaml").write_text(DRUM)
+        run(["run", "drum.yaml", "-o", "whole"], cls.dir)
+        cls.whole = cls.dir / "whole"
+        with h5py.File(cls.whole / "particles.h5", "r") as f:
+            cls.masses = [f["snapshots"][k]["mass"][()].sum() for k in sorted(f["snapshots"])]
+        assert len(cls.masses) == 7
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_rz_density_integrates_to_the_mass(self):
+        # sum rho 2 pi r dr dz over r from 0 beyond the kernel's reach and z over the period (the kernel wraps):
+        # the midpoint rule from the axis is O(h^2) off by (h^2 / 24) 2 pi sum_z rho(r_0) dz while particles are
+        # within reach of the axis (the lattice's top at t = 0, the falling bed later); with that taken out, Lucy's
+        # O(h^4) at h = c/8 (measured <= 9e-7 here; the unit test's 6e-7 at c/16 is its axis term's remainder):
+        # tolerance 5e-6. The axis term itself is up to 1.7e-4 of M in the first frames.
+        with h5py.File(self.whole / "rz.h5", "r") as f:
+            self.assertEqual(f.attrs["coordinates"], "cylindrical")
+            self.assertEqual((f.attrs["resolved"], f.attrs["averaged"]), ("r,z", "theta"))
+            np.testing.assert_array_equal(f["grid"]["axis_direction"][()], [0, 1, 0])
+            np.testing.assert_array_equal(f["grid"]["theta_zero"][()], [1, 0, 0])  # the default for an axis along y
+            r, z = f["grid"]["r"][()], f["grid"]["z"][()]
+            dr, dz = r[1] - r[0], z[1] - z[0]
+            for k, mass in enumerate(self.masses):
+                rho = f["frames"][f"{k:06d}"]["density"][()]
+                self.assertEqual(rho.shape, (24, 50))
+                raw = (rho * 2 * np.pi * r).sum() * dr * dz
+                axis = dr * dr / 24 * 2 * np.pi * rho[:, 0].sum() * dz
+                self.assertLess(abs((raw - axis) / mass - 1), 5e-6, f"frame {k}")
+
+    def test_annulus_density_is_mass_over_volume(self):
+        # r_theta_z over r < 10 mm (the drum: every centre is inside), the period 6 mm: rho = M / (pi R^2 L), exact.
+        with h5py.File(self.whole / "annulus.h5", "r") as f:
+            for k, mass in enumerate(self.masses):
+                rho = f["frames"][f"{k:06d}"]["density"][()]
+                self.assertAlmostEqual(rho[0] * np.pi * 0.01 ** 2 * 0.006 / mass, 1.0, delta=1e-12)
+
+    def test_structured_grid_is_the_cylinder_with_cartesian_components(self):
+        # The .vts points are P + r (cos theta e1 + sin theta e2) + z n (P = 0, n = y, e1 = x, e2 = n x e1 = -z), r
+        # fastest, then theta, then z; its fields are the h5 file's (the same flat order); velocity_cartesian is
+        # v_r e_r + v_theta e_theta + v_z n at each point. Round-off only (positions below 1.4e-2 m: 1e-15 m).
+        arrays = read_vts(self.whole / "slices_000006.vts")
+        with h5py.File(self.whole / "slices.h5", "r") as f:
+            g = f["grid"]
+            r, theta, z = g["r"][()], g["theta"][()], g["z"][()]
+            frame = f["frames"]["000006"]
+            rho, v = frame["density"][()].reshape(-1), frame["velocity"][()].reshape(-1, 3)
+        zz, tt, rr = np.meshgrid(z, theta, r, indexing="ij")
+        e1, e2, n = np.array([1.0, 0, 0]), np.array([0, 0, -1.0]), np.array([0, 1.0, 0])
+        er = np.cos(tt.reshape(-1, 1)) * e1 + np.sin(tt.reshape(-1, 1)) * e2
+        et = -np.sin(tt.reshape(-1, 1)) * e1 + np.cos(tt.reshape(-1, 1)) * e2
+        points = rr.reshape(-1, 1) * er + zz.reshape(-1, 1) * n
+        text = (self.whole / "slices_000006.vts").read_text()
+        self.assertIn('WholeExtent="0 24 0 47 0 11"', text)
+        np.testing.assert_array_equal(arrays["density"][:, 0], rho)
+        cartesian = v[:, :1] * er + v[:, 1:2] * et + v[:, 2:] * n
+        scale = np.abs(v).max()
+        self.assertGreater(scale, 0.01)
+        self.assertLess(np.abs(arrays["velocity_cartesian"] - cartesian).max(), 1e-12 * scale)
+        self.assertIn("contact_stress_cartesian", arrays)
+        self.assertLess(np.abs(arrays["Points"] - points).max(), 1e-15)
+
+    def test_from_snapshots_and_after_a_resume_equal_in_line(self):
+        run(["cg", "drum.yaml", "--from", "whole"], self.dir)
+        run(["run", "drum.yaml", "-o", "stopped", "--steps", "9000"], self.dir)
+        run(["resume", "stopped"], self.dir)
+        for other in (self.whole / "cg_from_snapshots", self.dir / "stopped"):
+            for name in DRUM_FILES:
+                self.assertEqual((self.whole / name).read_bytes(), (other / name).read_bytes(), f"{other}: {name}")
+            for name in ("rz.h5", "slices.h5", "annulus.h5", "profile.h5"):
+                a, b = frames(self.whole / name), frames(other / name)
+                self.assertEqual(a.keys(), b.keys(), name)
+                for frame in a:
+                    for field in a[frame]:
+                        np.testing.assert_array_equal(a[frame][field], b[frame][field])
 
 
 if __name__ == "__main__":
