@@ -74,6 +74,18 @@ add_test(NAME mpirun_one_rank
 set_tests_properties(mpirun_one_rank PROPERTIES LABELS "cli" TIMEOUT 120
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# The parallel pieces under mpirun on 1 to 4 ranks (--oversubscribe: this machine has 2 cores).
+add_executable(dpm_mpi_tests mpi/test_communicator.cpp)
+target_link_libraries(dpm_mpi_tests PRIVATE dpm MPI::MPI_CXX GTest::gtest)
+target_compile_definitions(dpm_mpi_tests PRIVATE OMPI_SKIP_MPICXX=1)
+foreach(ranks 1 2 3 4)
+  add_test(NAME mpi_np${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${DPM_MPIEXEC_SANITIZER_ENV}
+                   $<TARGET_FILE:dpm_mpi_tests>)
+  set_tests_properties(mpi_np${ranks} PROPERTIES LABELS "unit;mpi" TIMEOUT 120
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
+
 # The fast tier of the validation suite (validation/run_validation.py): analytic and published references.
 # Figures and the summary go to the build folder; `validation/results/` holds the committed copy.
 add_test(NAME validation_fast
