@@ -61,6 +61,18 @@ const std::map<std::string, std::string> kColumns = {
     {"x", "m"},      {"y", "m"},      {"z", "m"},      {"radius", "m"},  {"vx", "m/s"},   {"vy", "m/s"},
     {"vz", "m/s"},   {"wx", "rad/s"}, {"wy", "rad/s"}, {"wz", "rad/s"},  {"species", ""}};
 
+// Along a periodic axis a position is wrapped into the domain: a periodic run wraps its particles only when its
+// neighbour list is rebuilt, so its snapshots hold centres up to half the skin beyond a periodic face.
+Vec3 wrapPeriodic(const BuildContext& context, Vec3 x) {
+  for (int a = 0; a < 3; ++a) {
+    if (!context.topology.periodic[static_cast<std::size_t>(a)]) continue;
+    const double lo = context.domain.min[a], length = context.domain.size()[a];
+    x[a] -= std::floor((x[a] - lo) / length) * length;
+    if (x[a] >= lo + length) x[a] = lo;  // the floor's round-off at the upper face
+  }
+  return x;
+}
+
 class FileInsertion final : public Inserter {
  public:
   FileInsertion(const Params& p, BuildContext& context) : where_(p.whereOf("file")) {
@@ -146,7 +158,7 @@ class FileInsertion final : public Inserter {
                                       "declare" + (guess.empty() ? "" : "; did you mean '" + guess + "'?") +
                                       " (species are matched by name; this case has " + quotedList(caseNames) + ")");
         }
-        Row r{s.position[i] + shift, s.velocity[i], s.angularVelocity[i], s.radius[i], caseSpecies[from]};
+        Row r{wrapPeriodic(context, s.position[i] + shift), s.velocity[i], s.angularVelocity[i], s.radius[i], caseSpecies[from]};
         if (!context.domain.contains(r.x))
           throw CaseError(where_, "'" + name + "': the centre " + formatVector(r.x) + " m of a particle of snapshot " +
                                       std::to_string(index) + " lies outside the domain; enlarge 'simulation.domain' or "
@@ -229,6 +241,7 @@ class FileInsertion final : public Inserter {
       }
       if (!(r.radius > 0) || !std::isfinite(r.radius)) fail("the radius must be a positive number");
       if (!r.x.allFinite() || !r.v.allFinite() || !r.w.allFinite()) fail("a value is not finite");
+      r.x = wrapPeriodic(context, r.x);
       if (!context.domain.contains(r.x))
         fail("the particle's centre " + formatVector(r.x) +
              " m lies outside the domain; enlarge 'simulation.domain' or give a 'shift'");

@@ -17,7 +17,11 @@ void Controller::update(Simulation& s, double measured, double t, double dt) {
   const double rate = started && dt > 0 ? (error - lastError) / dt : 0;
   const double trial = proportional * error + integral * (accumulated + error * dt) + derivative * rate;
   const double clamped = std::clamp(trial, low, high);
-  if (clamped == trial) accumulated += error * dt;  // no wind-up while saturated
+  // No wind-up: the integral does not grow further past a limit, but it does grow back towards the range (with
+  // limits that exclude 0, freezing it whenever the output is clamped would hold the output at a limit forever).
+  const double step = integral * error * dt;
+  const bool windsUp = (trial > high && step > 0) || (trial < low && step < 0);
+  if (!windsUp) accumulated += error * dt;
   lastError = error;
   started = true;
   output = clamped;

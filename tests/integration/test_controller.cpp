@@ -5,6 +5,7 @@
 // taken while the lid still moves continues bit for bit (the controller's integral and output are in it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -89,6 +90,33 @@ controllers:
   }
   EXPECT_EQ(s.time(), 300 * 6.103515625e-5);
   EXPECT_EQ(s.walls()[0]->velocity().z(), 0.5 * 2 * s.time()) << "the wall moves at the output";
+}
+
+TEST(Controller, TheIntegralLeavesALimitThatExcludesZeroButDoesNotWindUpPastOne) {
+  // I-only, e = -2 in every step, I = 0.5: the unclamped output is -t; the limits [-0.08, -0.02] exclude 0. The
+  // output starts clamped at -0.02 while the integral grows towards the range, follows -t from t = 0.02, and
+  // stays at -0.08 from t = 0.08 with the integral frozen there (within one step's increment, I |e| dt). Exact
+  // binary arithmetic as above: equal, not near.
+  const double dt = 6.103515625e-5;
+  const std::string yaml = test::boxSceneHead("0.1 s", "6.103515625e-5 s") + R"(  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
+walls:
+  - {type: plane, species: g, point: [0, 0, -0.9], normal: [0, 0, 1]}
+measurements:
+  - {name: n, type: count}
+controllers:
+  - {name: ramp, measurement: n, target: "-1", integral: 0.5, limits: [-0.08, -0.02],
+     actuator: {type: wall_velocity, wall: 0, direction: [0, 0, 1]}}
+)";
+  RunPlan plan = test::planFromYaml("limits", yaml);
+  Simulation& s = *plan.simulation;
+  s.ensureForces();
+  for (long k = 1; k <= 1638; ++k) {  // to t = 0.09998
+    s.step();
+    ASSERT_EQ(s.protocol()->controllers()[0].output, std::clamp(-s.time(), -0.08, -0.02)) << "after step " << k;
+  }
+  const double integralTerm = 0.5 * s.protocol()->controllers()[0].accumulated;
+  EXPECT_LE(integralTerm, -0.08 + 0.5 * 2 * dt);
+  EXPECT_GE(integralTerm, -0.08);
 }
 
 TEST(Controller, DimensionlessGainsDriveTheSameTrajectoryAsTheirPhysicalProducts) {

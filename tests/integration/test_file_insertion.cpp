@@ -54,6 +54,25 @@ TEST(FileInsertion, ReadsEveryColumnAsWritten) {
   EXPECT_EQ(p.position[third], Vec3(0.021, 0.02, 0.08));
 }
 
+TEST(FileInsertion, WrapsCentresBeyondAPeriodicFaceIntoTheDomain) {
+  // A periodic run's snapshots hold centres up to half the skin beyond a periodic face (it wraps them at list
+  // rebuilds): periodic in y, a centre at y = -0.0008 is the one at 0.1 - 0.0008 (a closed axis still refuses
+  // a centre outside: the test below).
+  const Table table("x [m],y [m],z [m],radius [m]\n0.05,-0.0008,0.05,0.001\n0.02,0.1005,0.05,0.001\n");
+  std::string yaml = caseFor("{type: from_file, species: glass, file: " + table.path.string() + "}");
+  yaml += "boundaries:\n  - {type: periodic, axis: y}\n";
+  RunPlan plan = test::planFromYaml("from_file_periodic", yaml);
+  const ParticleStore& p = plan.simulation->particles();
+  ASSERT_EQ(p.owned(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GE(p.position[i].y(), 0.0);
+    EXPECT_LT(p.position[i].y(), 0.1);
+  }
+  const std::size_t a = p.position[0].x() > 0.04 ? 0 : 1;
+  EXPECT_DOUBLE_EQ(p.position[a].y(), 0.1 - 0.0008);
+  EXPECT_DOUBLE_EQ(p.position[1 - a].y(), 0.0005);
+}
+
 TEST(FileInsertion, ProblemsNameTheFileAndLine) {
   const auto message = [](const std::string& text, const std::string& keys = "") {
     const Table table(text);
