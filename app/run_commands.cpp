@@ -270,8 +270,12 @@ int cgCommand(const CgArguments& args) {
     }
     fs::create_directories(folder);
     const CgFromSnapshotsReport report = runCgOnSnapshots(plan, snapshots, folder);
-    fmt::print("coarse-grained {} snapshots of {} ({} stage{})\noutputs in {}:\n", report.snapshots,
-               snapshots.string(), report.stages, report.stages == 1 ? "" : "s", fs::absolute(folder).string());
+    fmt::print("coarse-grained {} snapshots of {} ({} stage{})\n", report.snapshots, snapshots.string(), report.stages,
+               report.stages == 1 ? "" : "s");
+    for (const auto& t : report.perStage)
+      fmt::print("  stage '{}': {} samples, {} frame{}; sums {:.3f} s, reading {:.3f} s, writing {:.3f} s\n", t.file,
+                 t.samples, t.frames, t.frames == 1 ? "" : "s", t.sumSeconds, t.readSeconds, t.writeSeconds);
+    fmt::print("outputs in {}:\n", fs::absolute(folder).string());
     for (const auto& f : report.files) fmt::print("  {}\n", f.filename().string());
     return kOk;
   });

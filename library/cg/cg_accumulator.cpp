@@ -133,6 +133,16 @@ void CgAccumulator::addToFrame(OpenFrame& frame, double weight, double time) {
   ++frame.samples;
 }
 
+// Windows [start + k w, start + (k + 1) w); a sample at the end of the sampled span (the stage's end or the
+// run's, a fraction of a step past it at most) closes the last window rather than opening one of its own.
+long CgAccumulator::windowOf(double t) const {
+  const double w = settings_.window;
+  long k = static_cast<long>(std::floor((t - settings_.start) / w + 1e-9));
+  const double last = std::min(settings_.end, settings_.runEnd);
+  if (k > 0 && std::isfinite(last) && settings_.start + static_cast<double>(k) * w >= last - 1e-9 * std::max(1.0, last)) --k;
+  return k;
+}
+
 std::vector<CgFrame> CgAccumulator::add(const CgSnapshot& snapshot) {
   if (!kernel_) setKernel(snapshot);
   std::vector<CgFrame> done;
@@ -141,9 +151,7 @@ std::vector<CgFrame> CgAccumulator::add(const CgSnapshot& snapshot) {
     return done;
   }
   // Instantaneous and average: one frame open at a time; the sample is summed straight into it.
-  const long window = settings_.mode == CgTimeMode::Average && settings_.window > 0
-                          ? static_cast<long>(std::floor((snapshot.time - settings_.start) / settings_.window + 1e-9))
-                          : 0;
+  const long window = settings_.mode == CgTimeMode::Average && settings_.window > 0 ? windowOf(snapshot.time) : 0;
   if (!open_.empty() && open_.front().index != window) done.push_back(closeFrame(open_.front())), open_.clear();
   OpenFrame& frame = open_.empty() ? openFrame(window) : open_.front();
   for (std::size_t g = 0; g < groups_.size(); ++g) accumulate(snapshot, groups_[g], frame.sums[g]);

@@ -71,6 +71,7 @@ class CgAccumulator {
   int kernelDims() const { return cylinder_ ? cylinder_->kernelDims() : grid_.dims(); }
   void accumulate(const CgSnapshot& snapshot, const CgGroup& group, std::vector<double>& sums);
   OpenFrame& openFrame(long index);
+  long windowOf(double t) const;  // mode average with a window
   void addToFrame(OpenFrame& frame, double weight, double time);
   void addSmoothed(const CgSnapshot& snapshot, std::vector<CgFrame>& done);
   CgFrame closeFrame(OpenFrame& frame);

@@ -1,5 +1,7 @@
 #include "cg/cg_from_snapshots.hpp"
 
+#include <chrono>
+
 #include "cg/cg_snapshot_reader.hpp"
 #include "cg/cg_stage.hpp"
 #include "core/diagnostics.hpp"
@@ -20,6 +22,9 @@ CgFromSnapshotsReport runCgOnSnapshots(RunPlan& plan, const std::filesystem::pat
     if (!cg) continue;
     ++report.stages;
     CgAccumulator& acc = cg->accumulator();
+    CgFromSnapshotsReport::Stage timing{acc.settings().file};
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); };
     cg->writers().open(folder);
     for (std::uint64_t k = 0; k < reader.times().size(); ++k) {
       if (!acc.wants(reader.times()[k])) continue;
@@ -28,9 +33,22 @@ CgFromSnapshotsReport runCgOnSnapshots(RunPlan& plan, const std::filesystem::pat
                        std::to_string(k) + " of '" + snapshotFile.string() + "' has none (its run's hdf5 output had "
                        "contacts: false); drop the contact fields (stress, contact_stress, interaction_force, fabric, "
                        "pressure, ...) or rerun with contacts");
-      cg->writeFrames(acc.add(reader.read(k, acc.needsContacts())));
+      auto began = Clock::now();
+      const CgSnapshot snapshot = reader.read(k, acc.needsContacts());
+      timing.readSeconds += seconds(began);
+      began = Clock::now();
+      const std::vector<CgFrame> frames = acc.add(snapshot);
+      timing.sumSeconds += seconds(began);
+      began = Clock::now();
+      cg->writeFrames(frames);
+      timing.writeSeconds += seconds(began);
+      ++timing.samples;
     }
+    const auto began = Clock::now();
     cg->finish();
+    timing.writeSeconds += seconds(began);
+    timing.frames = acc.framesDone();
+    report.perStage.push_back(timing);
     for (auto& f : cg->writers().files()) report.files.push_back(f);
   }
   if (report.stages == 0)

@@ -39,16 +39,27 @@ double lucyNorm(double c, int dims) {
   }
 }
 
-// An antiderivative in t of Lucy's (1 + 3u)(1 - u)^3 = 1 - 6u^2 + 8u^3 - 3u^4 along a line, u^2 = (d2 + t^2) / c^2
+// Lucy's (1 + 3u)(1 - u)^3 = 1 - 6u^2 + 8u^3 - 3u^4 integrated along a line from t0 to t1, u^2 = (d2 + t^2) / c^2
 // (t along the line, d2 its squared closest approach): the even powers are polynomials in t, and
-// int (d2 + t^2)^(3/2) dt = t (2t^2 + 5 d2) sqrt(t^2 + d2) / 8 + (3 d2^2 / 8) asinh(t / d).
-double lucyAlongLine(double t, double d2, double c) {
-  const double t2 = t * t, c2 = c * c;
-  const double square = d2 * t + t2 * t / 3;                                 // int (d2 + t^2)
-  const double fourth = d2 * d2 * t + 2 * d2 * t2 * t / 3 + t2 * t2 * t / 5;  // int (d2 + t^2)^2
-  double cube = t * (2 * t2 + 5 * d2) * std::sqrt(t2 + d2) / 8;              // int (d2 + t^2)^(3/2)
-  if (d2 > 0) cube += 3 * d2 * d2 / 8 * std::asinh(t / std::sqrt(d2));
-  return t - 6 * square / c2 + 8 * cube / (c2 * c) - 3 * fourth / (c2 * c2);
+// int (d2 + t^2)^(3/2) dt = t (2t^2 + 5 d2) R / 8 + (3 d2^2 / 8) asinh(t / d), R = sqrt(t^2 + d2).
+// The two asinh make one logarithm, asinh(t1/d) - asinh(t0/d) = log(g(t1) / g(t0)) with g(t) = t + R, written
+// d2 / (R - t) for t < 0 (no cancellation): one log per grid point instead of two asinh and a division.
+double lucyAlongLine(double t0, double t1, double d2, double c) {
+  const double c2 = c * c;
+  const double r0 = std::sqrt(t0 * t0 + d2), r1 = std::sqrt(t1 * t1 + d2);
+  const auto polynomial = [&](double t, double r) {
+    const double t2 = t * t;
+    const double square = d2 * t + t2 * t / 3;                                 // int (d2 + t^2)
+    const double fourth = d2 * d2 * t + 2 * d2 * t2 * t / 3 + t2 * t2 * t / 5;  // int (d2 + t^2)^2
+    const double cube = t * (2 * t2 + 5 * d2) * r / 8;                         // int (d2 + t^2)^(3/2), less the asinh
+    return t - 6 * square / c2 + 8 * cube / (c2 * c) - 3 * fourth / (c2 * c2);
+  };
+  double integral = polynomial(t1, r1) - polynomial(t0, r0);
+  if (d2 > 0) {
+    const auto g = [&](double t, double r) { return t >= 0 ? t + r : d2 / (r - t); };
+    integral += 3 * d2 * d2 / (c2 * c) * std::log(g(t1, r1) / g(t0, r0));
+  }
+  return integral;
 }
 
 }  // namespace
@@ -116,7 +127,7 @@ double CgKernel::lineIntegral(const double* p, const double* b) const {
     case CgKernelType::Lucy: break;
   }
   const double L = std::sqrt(bb);  // t = (s - s0) L, ds = dt / L
-  return norm_ / L * (lucyAlongLine((hi - s0) * L, d2, cutoff_) - lucyAlongLine((lo - s0) * L, d2, cutoff_));
+  return norm_ / L * lucyAlongLine((lo - s0) * L, (hi - s0) * L, d2, cutoff_);
 }
 
 }  // namespace dpm

@@ -228,6 +228,7 @@ CgSettings readCgSettings(const Params& p, const BuildContext& context) {
   s.start = p.real("start");
   // Without 'end', to the run's last state (which the last step may put a fraction of a step past end_time).
   s.end = p.has("end") ? p.real("end") : std::numeric_limits<double>::infinity();
+  s.runEnd = context.endTime;
   if (std::min(s.end, context.endTime) < s.start)
     errors.error(p.whereOf(p.has("end") ? "end" : "start"), p.has("end") ? "'end' is before 'start'"
                                                                            : "'start' is after the end time");

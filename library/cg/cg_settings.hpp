@@ -1,6 +1,7 @@
 #pragma once
 // A coarse-graining stage as the case declares it (type 'cg' under 'stages'; docs/coarse-graining.md).
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,7 @@ struct CgSettings {
   CgTimeMode mode = CgTimeMode::Average;
   double start = 0, end = 0;  // s: the samples taken
   double window = 0;          // s: one averaged frame per window (0: one frame over [start, end])
+  double runEnd = std::numeric_limits<double>::infinity();  // s: the case's end time
   double timeWidth = 0;       // s: mode smoothed, the temporal Gaussian's standard deviation ...
   double timeCutoffInWidths = 3;  // ... cut at this many of them
   double frameInterval = 0;   // s: mode smoothed, the spacing of the frames' times from start

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "cg/cg_accumulator.hpp"
@@ -164,19 +165,37 @@ TEST(CgSmoothed, ResumesFromItsSavedStateBitForBit) {
 }
 
 // Mode average with a window: each frame is the plain mean of its window's samples (windows of 0.1 s on
-// samples every 0.025 s: four per window, the sample at a window's start belonging to it).
+// samples every 0.025 s: four per window, the sample at a window's start belonging to it; the sample at the
+// end, t = 1, closes the last window instead of opening an eleventh).
 TEST(CgAverage, EachWindowIsTheMeanOfItsSamples) {
   CgSettings s = settingsFor(CgTimeMode::Average);
   s.window = 0.1;
   CgAccumulator acc(s);
   auto v = [](double t) { return t * t; };
   const auto frames = run(acc, 0.025, 41, v);
-  ASSERT_EQ(frames.size(), 11u);  // the last window holds the sample at t = 1 alone
-  for (std::size_t k = 0; k + 1 < frames.size(); ++k) {
+  ASSERT_EQ(frames.size(), 10u);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const int samples = k + 1 < frames.size() ? 4 : 5;
     double mean = 0;
-    for (int n = 0; n < 4; ++n) mean += v(0.1 * static_cast<double>(k) + 0.025 * n) / 4;
-    EXPECT_EQ(frames[k].samples, 4u);
+    for (int n = 0; n < samples; ++n) mean += v(0.1 * static_cast<double>(k) + 0.025 * n) / samples;
+    EXPECT_EQ(frames[k].samples, static_cast<std::uint64_t>(samples));
     EXPECT_NEAR(momentumX(frames[k]), kMass * mean / kVolume, 1e-12 * kMass / kVolume);
-    EXPECT_NEAR(frames[k].time, 0.1 * static_cast<double>(k) + 0.0375, 1e-12);
+    EXPECT_NEAR(frames[k].time, 0.1 * static_cast<double>(k) + 0.0125 * (samples - 1), 1e-12);
   }
+}
+
+// With no 'end' the run's end time closes the last window the same way (the run's last state may lie a fraction
+// of a step past it).
+TEST(CgAverage, TheRunsLastStateClosesTheLastWindow) {
+  CgSettings s = settingsFor(CgTimeMode::Average);
+  s.window = 0.5;
+  s.end = std::numeric_limits<double>::infinity();
+  s.runEnd = 1.0;
+  CgAccumulator acc(s);
+  std::vector<CgFrame> frames;
+  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0 + 1e-12})
+    for (auto& f : acc.add(sampleAt(t, 1.0))) frames.push_back(std::move(f));
+  for (auto& f : acc.finish()) frames.push_back(std::move(f));
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[1].samples, 3u);
 }
