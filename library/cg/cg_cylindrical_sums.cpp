@@ -174,16 +174,11 @@ void accumulateCgCylindrical(const CgSnapshot& snap, const CgGroup& group, const
 
   const int oC = layout.offset(CgSum::ContactStress), oB = layout.offset(CgSum::BoundaryForce);
   if (oC < 0 && oB < 0) return;
+  CgBranch b;
   for (const CgContact& c : snap.contacts) {
-    const bool in1 = c.first >= 0 && in[static_cast<std::size_t>(c.first)];
-    const bool in2 = c.second >= 0 && in[static_cast<std::size_t>(c.second)];
-    if (!in1 && !in2) continue;
-    // As in the Cartesian sums: centre to centre, or from the group's centre to the contact point.
-    const Vec3 start = in1 ? c.firstCentre : c.secondCentre;
-    const Vec3 end = in1 && in2 ? c.secondCentre : c.point;
-    const Vec3 force = in1 ? c.force : Vec3(-c.force);
-    addContact(x, frame.toFrame(start), frame.toFrame(end), frame.toFrame(c.point), frame.components(start - end),
-               frame.components(force), oC, in1 && in2 ? -1 : oB);
+    if (!cgBranchOf(c, in, b)) continue;
+    addContact(x, frame.toFrame(b.start), frame.toFrame(b.end), frame.toFrame(c.point), frame.components(b.start - b.end),
+               frame.components(b.force), oC, b.pair ? -1 : oB);
   }
 }
 

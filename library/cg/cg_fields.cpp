@@ -213,14 +213,10 @@ void accumulateCg(const CgSnapshot& snap, const CgGroup& group, const CgGrid& gr
   }
   const int oC = layout.offset(S::ContactStress), oB = layout.offset(S::BoundaryForce);
   if (oC < 0 && oB < 0) return;
+  CgBranch br;
   for (const CgContact& c : snap.contacts) {
-    const bool in1 = c.first >= 0 && in[static_cast<std::size_t>(c.first)];
-    const bool in2 = c.second >= 0 && in[static_cast<std::size_t>(c.second)];
-    if (!in1 && !in2) continue;
-    // The branch within the group: centre to centre, or from the one centre in the group to the contact point.
-    const Vec3 start = in1 ? c.firstCentre : c.secondCentre;
-    const Vec3 end = in1 && in2 ? c.secondCentre : c.point;
-    const Vec3 force = in1 ? c.force : Vec3(-c.force);  // on the body at `start`
+    if (!cgBranchOf(c, in, br)) continue;
+    const Vec3 &start = br.start, &end = br.end, &force = br.force;
     const Vec3 branch = start - end;
     if (oC >= 0) {
       double b[3];
@@ -233,7 +229,7 @@ void accumulateCg(const CgSnapshot& snap, const CgGroup& group, const CgGrid& gr
           for (int e = 0; e < 3; ++e) s[3 * a + e] += branch[a] * force[e] * w;
       });
     }
-    if (oB >= 0 && !(in1 && in2))
+    if (oB >= 0 && !br.pair)
       grid.forEachNear(c.point, reach, [&](long point, const double*, double r2) {
         const double phi = kernel.value(r2);
         double* s = sums.data() + point * stride + oB;

@@ -62,4 +62,21 @@ double cgSphereVolume(double radius);
 // 9 values per particle, in Cartesian components.
 std::vector<double> cgContactDirections(const CgSnapshot& snap, const std::vector<char>& in);
 
+// A contact's branch within the group: centre to centre when both ends are in it, else from the one centre in
+// it to the contact point (the other body is boundary); the force is the one on the body at `start`.
+struct CgBranch {
+  Vec3 start, end, force;
+  bool pair;  // both ends in the group (else the contact adds to the boundary force)
+};
+inline bool cgBranchOf(const CgContact& c, const std::vector<char>& in, CgBranch& out) {
+  const bool in1 = c.first >= 0 && in[static_cast<std::size_t>(c.first)];
+  const bool in2 = c.second >= 0 && in[static_cast<std::size_t>(c.second)];
+  if (!in1 && !in2) return false;
+  out.start = in1 ? c.firstCentre : c.secondCentre;
+  out.end = in1 && in2 ? c.secondCentre : c.point;
+  out.force = in1 ? c.force : Vec3(-c.force);
+  out.pair = in1 && in2;
+  return true;
+}
+
 }  // namespace dpm

@@ -41,6 +41,16 @@ std::pair<std::string, std::string> directionNames(const CgSettings& s) {
 
 std::vector<double> asVector(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
+// A field's values as a VTK point array, named as in the other files.
+vtkSmartPointer<vtkDoubleArray> pointArray(const CgFieldValues& v, long points) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(cgValueName(v).c_str());
+  array->SetNumberOfComponents(v.components);
+  array->SetNumberOfTuples(points);
+  for (long k = 0; k < points; ++k) array->SetTypedTuple(k, v.values.data() + k * v.components);
+  return array;
+}
+
 }  // namespace
 
 std::string cgValueName(const CgFieldValues& f) { return f.group.empty() ? f.info->name : f.info->name + "_" + f.group; }
@@ -181,14 +191,7 @@ void CgWriters::writeVti(const CgFrame& frame) {
   image->SetSpacing(spacing);
   const long points = grid_.points();
   // VTK's points run x fastest, then y, then z; the grid's run the first resolved axis fastest: the same order.
-  for (const CgFieldValues& v : frame.fields) {
-    auto array = vtkSmartPointer<vtkDoubleArray>::New();
-    array->SetName(cgValueName(v).c_str());
-    array->SetNumberOfComponents(v.components);
-    array->SetNumberOfTuples(points);
-    for (long k = 0; k < points; ++k) array->SetTypedTuple(k, v.values.data() + k * v.components);
-    image->GetPointData()->AddArray(array);
-  }
+  for (const CgFieldValues& v : frame.fields) image->GetPointData()->AddArray(pointArray(v, points));
   const std::string name = snapshotFileName(settings_.file, frame.number, "vti");
   writeVtk<vtkXMLImageDataWriter>(folder_ / name, image);
   pvd_->add(frame.time, name);
@@ -220,12 +223,7 @@ void CgWriters::writeVts(const CgFrame& frame) {
   grid->SetPoints(positions);
   // VTK's points run i (r) fastest, then j (theta), then k (z): the grid's order.
   for (const CgFieldValues& v : frame.fields) {
-    auto array = vtkSmartPointer<vtkDoubleArray>::New();
-    array->SetName(cgValueName(v).c_str());
-    array->SetNumberOfComponents(v.components);
-    array->SetNumberOfTuples(points);
-    for (long k = 0; k < points; ++k) array->SetTypedTuple(k, v.values.data() + k * v.components);
-    grid->GetPointData()->AddArray(array);
+    grid->GetPointData()->AddArray(pointArray(v, points));
     if (v.info->components != 3 && v.info->components != 9) continue;
     auto cartesian = vtkSmartPointer<vtkDoubleArray>::New();
     cartesian->SetName((cgValueName(v) + "_cartesian").c_str());
