@@ -23,8 +23,8 @@
 # and the last 2 s; validation/checks/chute_flow.py checks them against the momentum balance, tan(theta) and
 # Bagnold's profile, and studies the kernel's width.
 #
-# Size and cost: 1,400 beads on 81 base beads, 4 s, 406,000 steps: about 100 s on one core here (6 million
-# particle-steps/s). A cleaner Bagnold profile needs a deeper layer (a wider and longer cell, e.g. 40 d x 20 d x
+# Size and cost: 1,400 beads on 81 base beads, 4 s, 406,000 steps: 202 s on one core beside other jobs (3.0
+# million particle-steps/s, with the validation's extra stages), about 100 s alone (6 million). A cleaner Bagnold profile needs a deeper layer (a wider and longer cell, e.g. 40 d x 20 d x
 # 20 d, ~14,000 beads, and ~10 s to become steady): 10 times the beads and 2.5 times the steps, ~1 h here.
 simulation:
   name: chute
