@@ -21,8 +21,13 @@
 #include "cg/cg_kernel.hpp"
 #include "cg/cg_settings.hpp"
 #include "cg/cg_snapshot.hpp"
+#include "cg_synthetic_snapshots.hpp"
 
 using namespace dpm;
+using dpm::test::addPairContact;
+using dpm::test::addParticle;
+using dpm::test::addWallContact;
+using dpm::test::normalVector;
 
 namespace {
 
@@ -47,52 +52,11 @@ void recordError(const std::string& key, double error) {
 
 // --- Synthetic snapshots -------------------------------------------------------------------------------------
 
-long addParticle(CgSnapshot& s, int species, double radius, double mass, const Vec3& x,
-                 const Vec3& v = Vec3::Zero(), bool held = false) {
-  s.species.push_back(species);
-  s.radius.push_back(radius);
-  s.mass.push_back(mass);
-  s.position.push_back(x);
-  s.velocity.push_back(v);
-  s.held.push_back(held ? 1 : 0);
-  return static_cast<long>(s.size()) - 1;
-}
-
-// A contact between two particles of the snapshot, at `point`, with the force `force` on `first`.
-void addPairContact(CgSnapshot& s, long first, long second, const Vec3& point, const Vec3& force) {
-  CgContact c;
-  c.first = first, c.second = second;
-  c.point = point;
-  c.firstCentre = s.position[static_cast<std::size_t>(first)];
-  c.secondCentre = s.position[static_cast<std::size_t>(second)];
-  c.force = force;
-  c.normal = (c.secondCentre - c.firstCentre).normalized();
-  s.hasContacts = true;
-  s.contacts.push_back(c);
-}
-
-// A contact of `first` with a wall at `point`.
-void addWallContact(CgSnapshot& s, long first, const Vec3& point, const Vec3& force) {
-  CgContact c;
-  c.first = first, c.second = -1;
-  c.point = point;
-  c.firstCentre = s.position[static_cast<std::size_t>(first)];
-  c.force = force;
-  c.normal = (point - c.firstCentre).normalized();
-  s.hasContacts = true;
-  s.contacts.push_back(c);
-}
-
 Vec3 uniformIn(std::mt19937& rng, const Vec3& lo, const Vec3& hi) {
   std::uniform_real_distribution<double> u(0, 1);
   Vec3 x;
   for (int a = 0; a < 3; ++a) x[a] = lo[a] + u(rng) * (hi[a] - lo[a]);
   return x;
-}
-
-Vec3 normalVector(std::mt19937& rng, double sigma) {
-  std::normal_distribution<double> n(0, sigma);
-  return Vec3(n(rng), n(rng), n(rng));
 }
 
 // --- Coarse-graining one snapshot, as CgAccumulator does with one sample -------------------------------------

@@ -24,9 +24,14 @@
 #include "cg/cg_kernel.hpp"
 #include "cg/cg_settings.hpp"
 #include "cg/cg_snapshot.hpp"
+#include "cg_synthetic_snapshots.hpp"
 #include "io/binary_stream.hpp"
 
 using namespace dpm;
+using dpm::test::addPairContact;
+using dpm::test::addParticle;
+using dpm::test::addWallContact;
+using dpm::test::normalVector;
 
 namespace {
 
@@ -36,44 +41,6 @@ void recordError(const std::string& key, double error) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3e", error);
   testing::Test::RecordProperty(key, text);
-}
-
-long addParticle(CgSnapshot& s, int species, double radius, double mass, const Vec3& x, const Vec3& v = Vec3::Zero()) {
-  s.species.push_back(species);
-  s.radius.push_back(radius);
-  s.mass.push_back(mass);
-  s.position.push_back(x);
-  s.velocity.push_back(v);
-  s.held.push_back(0);
-  return static_cast<long>(s.size()) - 1;
-}
-
-void addPairContact(CgSnapshot& s, long first, long second, const Vec3& point, const Vec3& force) {
-  CgContact c;
-  c.first = first, c.second = second;
-  c.point = point;
-  c.firstCentre = s.position[static_cast<std::size_t>(first)];
-  c.secondCentre = s.position[static_cast<std::size_t>(second)];
-  c.force = force;
-  c.normal = (c.secondCentre - c.firstCentre).normalized();
-  s.hasContacts = true;
-  s.contacts.push_back(c);
-}
-
-void addWallContact(CgSnapshot& s, long first, const Vec3& point, const Vec3& force) {
-  CgContact c;
-  c.first = first, c.second = -1;
-  c.point = point;
-  c.firstCentre = s.position[static_cast<std::size_t>(first)];
-  c.force = force;
-  c.normal = (point - c.firstCentre).normalized();
-  s.hasContacts = true;
-  s.contacts.push_back(c);
-}
-
-Vec3 normalVector(std::mt19937& rng, double sigma) {
-  std::normal_distribution<double> n(0, sigma);
-  return Vec3(n(rng), n(rng), n(rng));
 }
 
 // A point at (r, theta, z) about the z axis through the origin.
