@@ -4,7 +4,6 @@
 // count, so that a file these tests accept is one any PNG reader accepts. The plots are checked at the pixels
 // where their data must be drawn, which PlotFrame gives.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -273,25 +272,17 @@ TEST(WritePng, AMissingOrUnwritableFolderThrowsWithThePath) {
 }
 
 TEST(WritePng, AReadOnlyFolderThrowsWithThePath) {
-  const test::ScratchFolder scratch("png_read_only");
-  const auto readOnly = scratch.path() / "read_only";
-  std::filesystem::create_directory(readOnly);
-  std::filesystem::permissions(readOnly, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-  const bool enforced = ::access(readOnly.c_str(), W_OK) != 0;
-  const std::string path = (readOnly / "plot.png").string();
+  // /proc takes no new files, for root too (a folder without write permission would not stop root, as in CI).
+  const std::string path = "/proc/dpm_test_plot.png";
   bool threw = false;
-  if (enforced) {
-    try {
-      writePng(path, RgbImage(2, 2));
-    } catch (const std::runtime_error& e) {
-      threw = true;
-      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    }
+  try {
+    writePng(path, RgbImage(2, 2));
+  } catch (const std::runtime_error& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
-  std::filesystem::permissions(readOnly, std::filesystem::perms::owner_all);  // so that the scratch folder goes
-  if (!enforced) GTEST_SKIP() << "permissions are not enforced for this user (root?)";
   EXPECT_TRUE(threw);
-  EXPECT_TRUE(std::filesystem::is_empty(readOnly));
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 // ---- Line plots ------------------------------------------------------------------------------------------
