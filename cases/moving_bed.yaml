@@ -16,9 +16,10 @@
 #
 # Parameters and why (the design notes' S4, /work/shared/design/APPLICATIONS.md, proposed from van der Vaart's
 # driver Drivers/USER/Kasper/Belt.cpp and Denissen's BidispersedBelt.cc; the drivers are not copied):
-# - radii 0.5 and 1.2 (the paper's ratio 2.4; the driver has 1.4); equal solid volumes, 1453 small + 105 large
+# - radii 0.5 and 1.2 (the paper's ratio 2.4; the driver has 1.4); equal solid volumes asked, 1453 small + 105 large
 #   (the design notes' 5,000 + 362 for W = 11, L = 95, scaled to this channel at the same depth: a solid
-#   height of 5.1 d_s, a layer ~9 d_s = 3.7 d_l deep).
+#   height of 5.1 d_s, a layer ~9 d_s = 3.7 d_l deep). The fill draws each grain's species at random with these
+#   weights, so the run gets 1,437 small + 121 large: a small-grain volume share of 0.462, not 0.5.
 # - linear spring-dashpot, e = 0.1 for every pair of masses, k_t = 2/7 k_n of each pair, mu = 0.5 for every pair
 #   (grains, belt, end walls). DEVIATIONS: t_c = 0.02 (the driver's 1/200 = 0.005 needs dt = 1e-4: four times
 #   the cost; t_c = 0.02 sqrt(d_s/g) is still stiff, weight overlaps ~1e-4 d_s and the fill's impacts (7.5 sqrt(g d_s)) < 10% of a

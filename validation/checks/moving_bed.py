@@ -36,9 +36,14 @@ every hdf5 snapshot (they must agree to 1e-9).
 One run of the case: about 5 minutes alone on one core here, 8 beside other jobs (long tier). At the committed
 reduced size (W = 5, L = 60, T = 500) the check FAILS on the separated ends, the steadiness of x_com and the
 contour (numbers and the investigation: validation/README.md, 'moving_bed'); the recirculation and the belt pass.
+It fails in the same way at W = 10 and W = 65/6 (T = 1,000) and at L = 95 (T = 1,600), runs of `case` below.
 
 Re-plotting only: `python validation/checks/moving_bed.py analyse RUN_FOLDER [FIGURE.png]` reads a run of
-cases/moving_bed.yaml and prints the same numbers; the validation run itself always runs the case.
+cases/moving_bed.yaml, or of the same scene at another size, and prints the same numbers (everything is read
+from the run's own case.yaml: the channel, the end walls, T, the controller); the validation run itself always
+runs the reduced case. Other sizes: `python validation/checks/moving_bed.py case [--W W] [--L L] [--T T]`
+prints the scene at that size (scaled_case: the same depth, equal volumes, the belt lattice, the CG over the
+second half and its two halves), to run with `dpmapp run` and read with `analyse`; the criteria are the same.
 """
 import math
 import pathlib
@@ -60,6 +65,55 @@ SOURCE = "design notes S4 §3 (paper §2.4, Fig. 2.4)"
 
 def base_case():
     return yaml.safe_load(CASE.read_text())
+
+
+def scaled_case(W=None, L=None, T=None, case=None):
+    """The scene of cases/moving_bed.yaml (or `case`) at width W, length L and end time T (None: the case's).
+    The layer keeps its depth: the grains scale with the bed's area between the end walls (the reduced case's
+    1,453 small grains on W x (L - 1.6) = 5 x 58.4), the large count gives equal solid volumes (as weights:
+    random_box draws each grain's species from `fractions`, so the counts and volumes vary by draw); W and L must
+    be multiples of the belt's lattice spacing (5/6), so that the lattice has no seam; the end walls stay 0.8
+    from the ends, the conveyor wraps over [0, L], the controller's target is L/2 (2000 lower for the first
+    update, as in the case); the CG stages cover the whole width, x in [0, L] at 0.5 d_s, and t = T/2..T
+    (cg_half) and its two halves (cg_windows)."""
+    import copy
+    base = copy.deepcopy(case if case is not None else base_case())
+    sim = base["simulation"]
+    lo, hi = sim["domain"]["min"], sim["domain"]["max"]
+    W0, L0, T0 = hi[1] - lo[1], hi[0] - lo[0], float(sim["end_time"])
+    W = float(W if W is not None else W0)
+    L = float(L if L is not None else L0)
+    T = float(T if T is not None else T0)
+    bed = next(p for p in base["particles"] if p["type"] == "rough_base")
+    fill = next(p for p in base["particles"] if p["type"] == "random_box")
+    spacing = float(bed["spacing"])
+    for name, value in (("W", W), ("L", L)):
+        sites = value / spacing
+        if abs(sites - round(sites)) > 1e-6:
+            raise ValueError(f"{name} = {value:g} is not a multiple of the belt's spacing {spacing:g}")
+    gap = 1.6  # the end walls 0.8 from each end
+    r_s, r_l = (float(r) for r in fill["radii"])
+    small = round(1453 * (W * (L - gap)) / (5.0 * (60.0 - gap)))
+    large = round(small * (r_s / r_l) ** 3)
+    sim["end_time"] = T
+    sim["domain"]["max"] = [L, W, hi[2]]
+    fill["fractions"] = [small, large]
+    fill["count"] = small + large
+    fill["region"]["max"] = [L - 1.3, W, fill["region"]["max"][2]]
+    base["motions"][0]["wrap"] = [0, L]
+    walls = sorted(base["walls"], key=lambda w: float(w["point"][0]))
+    walls[0]["point"][0], walls[-1]["point"][0] = gap / 2, L - gap / 2
+    base["controllers"][0]["target"] = f"t < 7.5 ? {L / 2 - 2000:g} : {L / 2:g}"
+    for stage in base["stages"]:
+        if stage["type"] != "cg":
+            continue
+        stage["points"][0] = int(round(2 * L))
+        stage["max"] = [L, W, stage["max"][2]]
+        stage["start"] = T / 2
+        if "window" in stage:
+            stage["window"] = T / 4
+            stage["end"] = T - 0.1
+    return base
 
 
 def geometry(case):
@@ -494,10 +548,24 @@ sink to the small-rich bottom ride the belt almost to the upslope wall before th
 and the pattern is still rearranging in the second half; see validation/README.md, 'moving_bed'."""
 
 
-if __name__ == "__main__":
-    command, folder = sys.argv[1], pathlib.Path(sys.argv[2])
-    if command != "analyse":
-        sys.exit("usage: moving_bed.py analyse RUN_FOLDER [FIGURE.png]")
+def main(argv):
+    import argparse
+    parser = argparse.ArgumentParser(description="S4 moving bed: analyse a run, or print the scene at another size")
+    sub = parser.add_subparsers(dest="command", required=True)
+    a = sub.add_parser("analyse", help="the criteria, the table and the figure of a run (any size)")
+    a.add_argument("folder")
+    a.add_argument("figure", nargs="?")
+    c = sub.add_parser("case", help="print cases/moving_bed.yaml at another size (scaled_case)")
+    c.add_argument("--W", type=float)
+    c.add_argument("--L", type=float)
+    c.add_argument("--T", type=float)
+    c.add_argument("--case", help="the base case file (default cases/moving_bed.yaml)")
+    args = parser.parse_args(argv)
+    if args.command == "case":
+        base = yaml.safe_load(pathlib.Path(args.case).read_text()) if args.case else None
+        print(yaml.safe_dump(scaled_case(args.W, args.L, args.T, base), sort_keys=False), end="")
+        return
+    folder = pathlib.Path(args.folder)
     case = yaml.safe_load((folder / "case.yaml").read_text())
     r = analyse(folder, case)
     rows = []
@@ -511,6 +579,10 @@ if __name__ == "__main__":
     fig = plt.figure(figsize=(15, 13))
     plot(fig, r, folder)
     fig.tight_layout()
-    out = sys.argv[3] if len(sys.argv) > 3 else str(folder / "moving_bed.png")
+    out = args.figure or str(folder / "moving_bed.png")
     fig.savefig(out, dpi=110)
     print(f"figure: {out}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
