@@ -631,7 +631,7 @@ TEST(CgCylindricalStress, ContactStressIntegratesToTheVirial) {
   }
   const double c = 0.8, h = c / 16;
   const CgSettings rtz = cylindrical("none", {static_cast<long>(std::lround(4.0 / h)), 160, static_cast<long>(std::lround(4.6 / h))},
-                                     Vec3(0, 0, 0.7), Vec3(4.0, 2 * kPi, 5.3), CgKernelType::Lucy, c, {"contact_stress"});
+                                     Vec3(0, 0, 0.7), Vec3(4.0, 2 * kPi, 5.3), CgKernelType::Lucy, c, {"contact_stress"}, 2);
   const Result a = coarseGrain(rtz, s);
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
   const auto& sigma = a.field("contact_stress");
@@ -648,7 +648,7 @@ TEST(CgCylindricalStress, ContactStressIntegratesToTheVirial) {
   recordError("r-theta-z_rel_error", worst);
 
   const CgSettings rz = cylindrical("theta", {static_cast<long>(std::lround(4.0 / h)), static_cast<long>(std::lround(4.6 / h))},
-                                    Vec3(0, 0, 0.7), Vec3(4.0, 2 * kPi, 5.3), CgKernelType::Lucy, c, {"contact_stress"});
+                                    Vec3(0, 0, 0.7), Vec3(4.0, 2 * kPi, 5.3), CgKernelType::Lucy, c, {"contact_stress"}, 2);
   const Result b = coarseGrain(rz, s);
   const auto& mean = b.field("contact_stress");
   double zz = 0, inPlane = 0, antisymmetric = 0;
