@@ -45,8 +45,8 @@ CgAccumulator::CgAccumulator(CgSettings settings)
       grid_(gridOf(settings_)),
       cylinder_(settings_.coordinates == CgCoordinates::Cylindrical ? std::optional<CgCylinder>(settings_)
                                                                       : std::nullopt),
-      layout_(sumsOf(fieldsOf(settings_)), static_cast<int>(settings_.speciesNames.size())),
-      fields_(fieldsOf(settings_)) {
+      fields_(fieldsOf(settings_)),
+      layout_(sumsOf(fields_), static_cast<int>(settings_.speciesNames.size())) {
   groups_.push_back({"", settings_.hasSpecies});
   if (settings_.perSpecies)
     for (std::size_t k = 0; k < settings_.hasSpecies.size(); ++k)
@@ -120,7 +120,13 @@ void CgAccumulator::accumulate(const CgSnapshot& snapshot, const CgGroup& group,
 CgAccumulator::OpenFrame& CgAccumulator::openFrame(long index) {
   OpenFrame frame;
   frame.index = index;
-  frame.sums.assign(groups_.size(), std::vector<double>(static_cast<std::size_t>(grid_.points() * layout_.stride()), 0.0));
+  if (spare_.empty()) {
+    frame.sums.assign(groups_.size(), std::vector<double>(static_cast<std::size_t>(grid_.points() * layout_.stride()), 0.0));
+  } else {
+    frame.sums = std::move(spare_.back());
+    spare_.pop_back();
+    for (auto& sums : frame.sums) std::fill(sums.begin(), sums.end(), 0.0);
+  }
   open_.push_back(std::move(frame));
   return open_.back();
 }
@@ -215,6 +221,7 @@ CgFrame CgAccumulator::closeFrame(OpenFrame& open) {
       frame.fields.push_back(std::move(values));
     }
   }
+  spare_.push_back(std::move(open.sums));
   return frame;
 }
 

@@ -74,6 +74,7 @@ class CgAccumulator {
   long windowOf(double t) const;  // mode average with a window
   void addToFrame(OpenFrame& frame, double weight, double time);
   void addSmoothed(const CgSnapshot& snapshot, std::vector<CgFrame>& done);
+  // Derives the frame's fields; its sums go back to spare_ for the next frame.
   CgFrame closeFrame(OpenFrame& frame);
   double frameTime(long index) const { return settings_.start + static_cast<double>(index) * settings_.frameInterval; }
   // How many frames can be open at once: one, or those within a sample's reach in time (mode smoothed).
@@ -83,12 +84,15 @@ class CgAccumulator {
   CgSettings settings_;
   CgGrid grid_;
   std::optional<CgCylinder> cylinder_;
-  CgLayout layout_;
   std::vector<const CgFieldInfo*> fields_;
+  CgLayout layout_;
   std::vector<CgGroup> groups_;
   std::optional<CgKernel> kernel_;
   std::vector<OpenFrame> open_;  // in time order; mode smoothed has one per frame time within reach
   std::vector<std::vector<double>> sampleSums_;  // mode smoothed: one sample's sums per group, then weighted into frames
+  // The sums of closed frames, reused by the next ones: a frame per sample (mode instantaneous) must not allocate
+  // and fault in a whole grid's sums each time.
+  std::vector<std::vector<std::vector<double>>> spare_;
   std::uint64_t framesDone_ = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "cg/cg_fields.hpp"
+#include "core/periodic_wrap.hpp"
 
 namespace dpm {
 namespace {
@@ -88,15 +89,12 @@ void CgCylinder::setReach(double reach) {
 }
 
 Vec3 CgCylinder::cylindrical(const Vec3& xf) const {
-  double theta = std::atan2(xf[1], xf[0]);
-  theta -= std::floor((theta - thetaLo_) / kTurn) * kTurn;
-  return Vec3(std::hypot(xf[0], xf[1]), theta, xf[2]);
+  return Vec3(std::hypot(xf[0], xf[1]), wrapIntoPeriod(std::atan2(xf[1], xf[0]), thetaLo_, kTurn), xf[2]);
 }
 
 bool CgCylinder::inRange(const Vec3& q) const {
   if (!resolves_[2]) {
-    double z = q[2];
-    if (periodic_) z -= std::floor((z - periodStart_) / period_) * period_;
+    const double z = periodic_ ? wrapIntoPeriod(q[2], periodStart_, period_) : q[2];
     if (z < zLo_ || z > zHi_) return false;
   }
   if (!resolves_[0]) return q[0] >= rLo_ && q[0] <= rHi_ && q[1] <= thetaLo_ + thetaSpan_;
@@ -109,8 +107,7 @@ const std::vector<CgRingHit>& CgCylinder::near(const Vec3& xf, double reach) con
   if (resolves_[2]) {
     for (int m = periodic_ ? -1 : 0; m <= (periodic_ ? 1 : 0); ++m) {
       const double zc = xf[2] + m * period_;
-      const long first = std::max(0L, static_cast<long>(std::ceil((zc - reach - zLo_) / hZ_ - 0.5)));
-      const long last = std::min(nZ_ - 1, static_cast<long>(std::floor((zc + reach - zLo_) / hZ_ - 0.5)));
+      const auto [first, last] = cgCentresWithin(zc - reach, zc + reach, zLo_, hZ_, nZ_);
       for (long k = first; k <= last; ++k) z_.push_back({k, zLo_ + (static_cast<double>(k) + 0.5) * hZ_ - zc});
     }
   } else {
@@ -121,8 +118,7 @@ const std::vector<CgRingHit>& CgCylinder::near(const Vec3& xf, double reach) con
     const double rho2 = reach * reach - e.dz * e.dz;  // the reach left in the plane, squared
     if (rho2 <= 0) continue;
     const double rho = std::sqrt(rho2);
-    const long first = std::max(0L, static_cast<long>(std::ceil((ri - rho - rLo_) / hR_ - 0.5)));
-    const long last = std::min(nR_ - 1, static_cast<long>(std::floor((ri + rho - rLo_) / hR_ - 0.5)));
+    const auto [first, last] = cgCentresWithin(ri - rho, ri + rho, rLo_, hR_, nR_);
     const long base = nR_ * (resolves_[1] ? nTheta_ : 1) * e.index;
     for (long j = first; j <= last; ++j) {
       const double rj = rLo_ + (static_cast<double>(j) + 0.5) * hR_;

@@ -58,6 +58,10 @@ const char* cgAxisName(const CgSettings& s, int axis) {
   return (s.coordinates == CgCoordinates::Cylindrical ? cylindrical : cartesian)[axis];
 }
 
+const char* cgAxisUnit(const CgSettings& s, int axis) {
+  return s.coordinates == CgCoordinates::Cylindrical && axis == 1 ? "rad" : "m";
+}
+
 void declareCgCylinderKeys(Spec& s) {
   Spec axis("axis", "the axis of cylindrical coordinates");
   axis.vector("point", Dimension::Length(), "a point on the axis, where z = 0");

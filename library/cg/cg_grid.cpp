@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/periodic_wrap.hpp"
+
 namespace dpm {
 
 CgGrid::CgGrid(std::vector<CgAxis> resolved, const Vec3& averagedLo, const Vec3& averagedHi,
@@ -22,8 +24,7 @@ bool CgGrid::inAveragedRange(const Vec3& x) const {
   for (int ax = 0; ax < 3; ++ax) {
     const auto a = static_cast<std::size_t>(ax);
     if (!averaged_[a]) continue;
-    double c = x[ax];
-    if (periodic_[a]) c -= std::floor((c - periodStart_[ax]) / period_[ax]) * period_[ax];
+    const double c = periodic_[a] ? wrapIntoPeriod(x[ax], periodStart_[ax], period_[ax]) : x[ax];
     if (c < averagedLo_[ax] || c > averagedHi_[ax]) return false;
   }
   return true;
@@ -48,8 +49,7 @@ void CgGrid::collect(int k, double start, double end, double reach) const {
   const double lo = std::min(start, end) - reach, hi = std::max(start, end) + reach;
   for (int m = a.periodic ? -1 : 0; m <= (a.periodic ? 1 : 0); ++m) {
     const double shift = m * a.period;
-    const long first = std::max(0L, static_cast<long>(std::ceil((lo + shift - a.lo) / h - 0.5)));
-    const long last = std::min(a.points - 1, static_cast<long>(std::floor((hi + shift - a.lo) / h - 0.5)));
+    const auto [first, last] = cgCentresWithin(lo + shift, hi + shift, a.lo, h, a.points);
     for (long i = first; i <= last; ++i) out.push_back({i, a.coordinate(i) - (start + shift)});
   }
 }

@@ -3,13 +3,21 @@
 // the other directions averaged over their extent. A field averaged over x and y is (1 / (Lx Ly)) times the
 // one-dimensional kernel in z: exact, and no point along x or y is ever visited. Periodic resolved directions
 // wrap the kernel (each particle is also seen from its images one period away).
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/vec.hpp"
 
 namespace dpm {
+
+// The first and last of `points` cell centres lo + (k + 1/2) h that lie in [from, to] (first > last: none).
+inline std::pair<long, long> cgCentresWithin(double from, double to, double lo, double h, long points) {
+  return {std::max(0L, static_cast<long>(std::ceil((from - lo) / h - 0.5))),
+          std::min(points - 1, static_cast<long>(std::floor((to - lo) / h - 0.5)))};
+}
 
 struct CgAxis {
   int axis = 0;             // 0, 1, 2 for x, y, z

@@ -22,8 +22,7 @@ LinePlot plotOf(const CgSettings& settings, const CgGrid& grid, const CgFrame& f
   LinePlot plot;
   plot.title = settings.file + ": " + cgValueName(f) + ", t = " + formatNumber(frame.time) + " s (" +
                std::to_string(frame.samples) + (frame.samples == 1 ? " sample)" : " samples)");
-  const bool angle = settings.coordinates == CgCoordinates::Cylindrical && axis.axis == 1;
-  plot.xLabel = std::string(cgAxisName(settings, axis.axis)) + (angle ? " (rad)" : " (m)");
+  plot.xLabel = std::string(cgAxisName(settings, axis.axis)) + " (" + cgAxisUnit(settings, axis.axis) + ")";
   plot.yLabel = f.info->name + (f.info->unit.empty() || f.info->unit == "1" ? "" : " (" + f.info->unit + ")");
   const auto names = cgComponentNames(f, settings);
   for (int c : componentsDrawn(f)) {

@@ -69,5 +69,7 @@ void readCgCylinderGeometry(const Params& p, const BuildContext& context, const 
 void refuseCgCylinderKeys(const Params& p, Diagnostics& errors);
 // The names of a stage's axes: x, y, z or r, theta, z.
 const char* cgAxisName(const CgSettings& s, int axis);
+// Its coordinate's unit: m, or rad for theta.
+const char* cgAxisUnit(const CgSettings& s, int axis);
 
 }  // namespace dpm

@@ -109,8 +109,7 @@ void CgWriters::open(const std::filesystem::path& folder) {
     for (const CgAxis& a : grid_.axes()) {
       std::vector<double> x(static_cast<std::size_t>(a.points));
       for (long k = 0; k < a.points; ++k) x[static_cast<std::size_t>(k)] = a.coordinate(k);
-      const bool angle = cylindrical(settings_) && a.axis == 1;
-      f.writeColumn(grid.get(), cgAxisName(settings_, a.axis), x, angle ? "rad" : "m", "grid point coordinates (cell centres)");
+      f.writeColumn(grid.get(), cgAxisName(settings_, a.axis), x, cgAxisUnit(settings_, a.axis), "grid point coordinates (cell centres)");
     }
     const std::string units = cylindrical(settings_) ? "m, rad, m" : "m";
     const std::string what = cylindrical(settings_) ? " (r, theta, z)" : "";

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/diagnostics.hpp"
+#include "core/periodic_wrap.hpp"
 #include "core/text.hpp"
 #include "engine/build_context.hpp"
 #include "insertion/file_insertion.hpp"
@@ -66,9 +67,7 @@ const std::map<std::string, std::string> kColumns = {
 Vec3 wrapPeriodic(const BuildContext& context, Vec3 x) {
   for (int a = 0; a < 3; ++a) {
     if (!context.topology.periodic[static_cast<std::size_t>(a)]) continue;
-    const double lo = context.domain.min[a], length = context.domain.size()[a];
-    x[a] -= std::floor((x[a] - lo) / length) * length;
-    if (x[a] >= lo + length) x[a] = lo;  // the floor's round-off at the upper face
+    x[a] = wrapIntoPeriod(x[a], context.domain.min[a], context.domain.size()[a]);
   }
   return x;
 }

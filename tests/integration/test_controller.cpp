@@ -70,18 +70,23 @@ TEST(Controller, BadControllersAreNamed) {
             std::string::npos);
 }
 
-TEST(Controller, TheIntegralTermIsTheIntegralOfTheError) {
-  // An I-only law on a count that stays 1 with target 3: e = 2 in every step, so after k steps the output is
-  // I e k dt = I e t. With dt = 2^-14 s and I = 0.5 every sum is exact in binary: equal, not near.
-  const std::string yaml = test::boxSceneHead("0.1 s", "6.103515625e-5 s") + R"(  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
+// One bead at rest (the count stays 1), dt = 2^-14 s, and an I-only law (I = 0.5) on the count driving wall 0:
+// `law` gives its target (and limits).
+std::string countRampCase(const std::string& law) {
+  return test::boxSceneHead("0.1 s", "6.103515625e-5 s") + R"(  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
 walls:
   - {type: plane, species: g, point: [0, 0, -0.9], normal: [0, 0, 1]}
 measurements:
   - {name: n, type: count}
 controllers:
-  - {name: ramp, measurement: n, target: "3", integral: 0.5, actuator: {type: wall_velocity, wall: 0, direction: [0, 0, 1]}}
+  - {name: ramp, measurement: n, integral: 0.5, )" + law + R"(, actuator: {type: wall_velocity, wall: 0, direction: [0, 0, 1]}}
 )";
-  RunPlan plan = test::planFromYaml("integral", yaml);
+}
+
+TEST(Controller, TheIntegralTermIsTheIntegralOfTheError) {
+  // An I-only law on a count that stays 1 with target 3: e = 2 in every step, so after k steps the output is
+  // I e k dt = I e t. With dt = 2^-14 s and I = 0.5 every sum is exact in binary: equal, not near.
+  RunPlan plan = test::planFromYaml("integral", countRampCase("target: \"3\""));
   Simulation& s = *plan.simulation;
   s.ensureForces();
   for (long k = 1; k <= 300; ++k) {
@@ -98,16 +103,7 @@ TEST(Controller, TheIntegralLeavesALimitThatExcludesZeroButDoesNotWindUpPastOne)
   // stays at -0.08 from t = 0.08 with the integral frozen there (within one step's increment, I |e| dt). Exact
   // binary arithmetic as above: equal, not near.
   const double dt = 6.103515625e-5;
-  const std::string yaml = test::boxSceneHead("0.1 s", "6.103515625e-5 s") + R"(  - {type: particle, species: g, position: [0, 0, 0.5], radius: 1 mm}
-walls:
-  - {type: plane, species: g, point: [0, 0, -0.9], normal: [0, 0, 1]}
-measurements:
-  - {name: n, type: count}
-controllers:
-  - {name: ramp, measurement: n, target: "-1", integral: 0.5, limits: [-0.08, -0.02],
-     actuator: {type: wall_velocity, wall: 0, direction: [0, 0, 1]}}
-)";
-  RunPlan plan = test::planFromYaml("limits", yaml);
+  RunPlan plan = test::planFromYaml("limits", countRampCase("target: \"-1\", limits: [-0.08, -0.02]"));
   Simulation& s = *plan.simulation;
   s.ensureForces();
   for (long k = 1; k <= 1638; ++k) {  // to t = 0.09998
