@@ -14,7 +14,7 @@
 # are read as SI, so the scene is dimensionless (time in sqrt(d_s/g)). Gravity (sin 20, 0, -cos 20): x is
 # downslope, z normal to the bed.
 #
-# Parameters and why (the design notes' S4, /work/shared/design/APPLICATIONS.md, proposed from van der Vaart's
+# Parameters and why (the design notes' S4, docs/design/APPLICATIONS.md, proposed from van der Vaart's
 # driver Drivers/USER/Kasper/Belt.cpp and Denissen's BidispersedBelt.cc; the drivers are not copied):
 # - radii 0.5 and 1.2 (the paper's ratio 2.4; the driver has 1.4); equal solid volumes asked, 1453 small + 105 large
 #   (the design notes' 5,000 + 362 for W = 11, L = 95, scaled to this channel at the same depth: a solid

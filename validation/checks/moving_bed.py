@@ -3,7 +3,7 @@ applications paper, §2.4 and Fig. 2.4): a bidisperse layer (d_l/d_s = 2.4, equa
 of held particles inclined at 20°, between end walls, the belt speed driven by a controller so that the centre
 of volume stays at L/2. The scene, its parameters, their sources and its cost: cases/moving_bed.yaml (header).
 
-The paper's findings as criteria (their numbers are the design notes' S4 §3, /work/shared/design/APPLICATIONS.md,
+The paper's findings as criteria (their numbers are the design notes' S4 §3, docs/design/APPLICATIONS.md,
 which turned the paper's description and Fig. 2.4 into thresholds; the paper gives none itself). Everything
 from the second half of the run, t in [T/2, T], after the controller has converged (the first half is the fill,
 the belt's spin-up and the segregation forming):
